@@ -1,0 +1,1 @@
+"""The language: reader (lark grammar), treeify (arity), compiler (trees → Python)."""

@@ -1,0 +1,456 @@
+"""Compile instruction trees to Python source, then to Python functions.
+
+Each Logo procedure becomes one Python function and each run list one more, executed in a
+shared namespace that the runtime fills (`Namespace names` below). Variables use shallow
+binding: one dict holds every variable's current value, a procedure saves the values its
+inputs hide and puts them back when it returns, so reading `:x` is one dict lookup whatever
+the depth of the call stack.
+
+Literal lists given to `if`, `repeat`, `ifelse`, `while`, `carefully`, `let` are compiled
+inline, so `output` inside them is a Python `return`. Lists only known at run time are
+compiled on demand (and cached by value); `output` and `stop` inside them travel as the
+`OutputSignal`/`StopSignal` exceptions that every procedure catches.
+
+Every generated expression keeps a span back to its tree node: when something fails, the
+traceback's instruction position leads back to the Logo line and column (`locate`).
+
+Namespace names the generated code expects: ``_V`` the variables, ``_RT`` the runtime
+(``repcount``), ``_ops`` helpers (``_add`` ... ``_truth``), ``P_<name>`` primitives and
+``U_<name>`` user procedures.
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from types import CodeType, TracebackType
+from typing import Any
+
+from ..errors import LogoError
+from . import nodes as n
+from .treeify import Arity, treeify
+
+# The Python function behind each infix operator; comparisons also have a bool form.
+OPERATORS = {
+    "+": "_add",
+    "-": "_sub",
+    "*": "_mul",
+    "/": "_div",
+    "=": "_eq",
+    "<>": "_ne",
+    "<": "_lt",
+    ">": "_gt",
+    "<=": "_le",
+    ">=": "_ge",
+}
+BOOL_OPERATORS = {op: f"{name}_b" for op, name in OPERATORS.items() if op in "= <> < > <= >="}
+
+
+class OutputSignal(Exception):  # noqa: N818 - a signal, not an error
+    """`output` from a list run at run time; the enclosing procedure returns the value."""
+
+    def __init__(self, value: Any) -> None:
+        self.value = value
+
+
+class StopSignal(Exception):  # noqa: N818
+    """`stop` from a list run at run time."""
+
+
+@dataclass(frozen=True)
+class PrimitiveInfo:
+    """What the compiler needs to know of a primitive: its arity and whether it outputs."""
+
+    name: str
+    arity: Arity
+    outputs: bool | None  # True: always, False: never (a command), None: it depends
+
+
+class Environment:
+    """What the compiler asks of the runtime: the procedure table."""
+
+    def arity_of(self, name: str) -> Arity | None:
+        raise NotImplementedError
+
+    def primitive(self, name: str) -> PrimitiveInfo | None:
+        raise NotImplementedError
+
+
+def python_name(prefix: str, name: str) -> str:
+    """Gives the identifier of a procedure in the namespace (`v-sum` → ``U_v_2d_sum``)."""
+    return prefix + re.sub(r"\W", lambda m: f"_{ord(m.group()):x}_", name)
+
+
+# --- source with spans ---------------------------------------------------------------------
+
+
+@dataclass
+class Expr:
+    """Python expression text, and the spans of the Logo nodes it was made from."""
+
+    text: str
+    spans: list[tuple[int, int, n.Token]] = field(default_factory=list)
+
+
+def build(parts: Sequence[str | Expr], node: n.Token | None = None) -> Expr:
+    """Gives the concatenation of parts, child spans shifted, plus a span for node."""
+    text_parts: list[str] = []
+    spans: list[tuple[int, int, n.Token]] = []
+    offset = 0
+    for part in parts:
+        if isinstance(part, Expr):
+            spans.extend((start + offset, end + offset, nd) for start, end, nd in part.spans)
+            text_parts.append(part.text)
+            offset += len(part.text)
+        else:
+            text_parts.append(part)
+            offset += len(part)
+    text = "".join(text_parts)
+    if node is not None and node.line:
+        spans.append((0, len(text), node))
+    return Expr(text, spans)
+
+
+@dataclass
+class SourceMap:
+    """For one generated function: the Logo nodes of each Python line, and its procedure."""
+
+    procedure: str | None
+    lines: dict[int, list[tuple[int, int, n.Token]]]
+
+
+_SOURCE_MAPS: dict[str, SourceMap] = {}
+_COUNTER = itertools.count()
+
+
+class FunctionBuilder:
+    """Collects the lines of one generated function with their spans."""
+
+    def __init__(self, header: str) -> None:
+        self.lines: list[str] = [header]
+        self.spans: dict[int, list[tuple[int, int, n.Token]]] = {}
+        self.depth = 1
+        self.temporaries = itertools.count()
+
+    def emit(self, code: str | Expr, node: n.Token | None = None) -> None:
+        expr = code if isinstance(code, Expr) else Expr(code)
+        indent = "    " * self.depth
+        line_number = len(self.lines) + 1
+        spans = [(s + len(indent), e + len(indent), nd) for s, e, nd in expr.spans]
+        if node is not None and node.line:
+            spans.append((len(indent), len(indent) + len(expr.text), node))
+        if spans:
+            self.spans[line_number] = spans
+        self.lines.append(indent + expr.text)
+
+    def temporary(self, stem: str) -> str:
+        return f"_{stem}{next(self.temporaries)}"
+
+    def finish(self, namespace: dict, procedure: str | None, name: str) -> Callable:
+        filename = f"<logo:{next(_COUNTER)}:{procedure or 'top'}>"
+        source = "\n".join(self.lines) + "\n"
+        code = compile(source, filename, "exec")
+        _SOURCE_MAPS[filename] = SourceMap(procedure, self.spans)
+        exec(code, namespace)  # the source is ours: generated from the tree just above
+        return namespace.pop(name)
+
+
+# --- the compiler ----------------------------------------------------------------------------
+
+
+@dataclass
+class Context:
+    """Where the code being compiled runs: a procedure, a cell's top level, or a run list."""
+
+    kind: str  # "procedure" | "toplevel" | "list"
+    procedure: str | None = None
+    local_names: frozenset[str] = frozenset()
+    loop_counters: list[str] = field(default_factory=list)
+
+
+FormCompiler = Callable[["Compiler", FunctionBuilder, Context, n.Call, bool], "Expr | None"]
+SPECIAL_FORMS: dict[str, FormCompiler] = {}
+
+
+def special_form(*names: str) -> Callable[[FormCompiler], FormCompiler]:
+    """Registers a compile function for primitives that the compiler writes inline."""
+
+    def register(function: FormCompiler) -> FormCompiler:
+        for name in names:
+            SPECIAL_FORMS[name] = function
+        return function
+
+    return register
+
+
+class Compiler:
+    """Turns token runs into Python functions in one namespace."""
+
+    def __init__(self, environment: Environment, namespace: dict) -> None:
+        self.environment = environment
+        self.namespace = namespace
+
+    # entry points
+
+    def compile_procedure(
+        self, name: str, inputs: Sequence[str], body: Sequence[n.Token]
+    ) -> Callable:
+        """Gives the Python function of a procedure (inputs bound dynamically)."""
+        local_names = frozenset(inputs) | _let_names(body)
+        context = Context("procedure", procedure=name, local_names=local_names)
+        trees = treeify(body, self.environment.arity_of, local_names)
+        arguments = [f"a{i}" for i in range(len(inputs))]
+        function_name = python_name("U_", name)
+        fb = FunctionBuilder(f"def {function_name}({', '.join(arguments)}):")
+        fb.emit("V = _V")
+        uses_locals = _binds_locals(body)
+        fb.emit("_saved = []" if uses_locals else "_saved = None")
+        for index, variable in enumerate(inputs):
+            fb.emit(f"if a{index} is None: _no_input({ascii(name)}, {ascii(variable)})")
+            fb.emit(f"s{index} = V.get({ascii(variable)}, _UNBOUND)")
+            fb.emit(f"V[{ascii(variable)}] = a{index}")
+        fb.emit("try:")
+        fb.depth += 1
+        self.statements(fb, context, trees)
+        fb.emit("return None")
+        fb.depth -= 1
+        fb.emit("except _OutputSignal as _signal:")
+        fb.emit("    return _signal.value")
+        fb.emit("except _StopSignal:")
+        fb.emit("    return None")
+        fb.emit("finally:")
+        fb.depth += 1
+        if uses_locals:
+            fb.emit("_restore(V, _saved)")
+        # Restored last-bound first, so a name given twice ends with its outer value.
+        for index, variable in reversed(list(enumerate(inputs))):
+            fb.emit(f"if s{index} is _UNBOUND: V.pop({ascii(variable)}, None)")
+            fb.emit(f"else: V[{ascii(variable)}] = s{index}")
+        if not inputs and not uses_locals:
+            fb.emit("pass")
+        fb.depth -= 1
+        return fb.finish(self.namespace, name, function_name)
+
+    def compile_list(self, tokens: Sequence[n.Token], *, toplevel: bool = False) -> Callable:
+        """Gives a function of no inputs running the instructions; it gives back the value of
+        the last instruction when that is an expression (so `run` can output it)."""
+        context = Context("toplevel" if toplevel else "list")
+        trees = treeify(tokens, self.environment.arity_of)
+        function_name = "logo_list"
+        fb = FunctionBuilder(f"def {function_name}():")
+        fb.emit("V = _V")
+        fb.emit("_saved = _RT.toplevel_saved")
+        if trees and self._is_expression(trees[-1]):
+            self.statements(fb, context, trees[:-1])
+            fb.emit(build(["return ", self.expression(fb, context, trees[-1])]))
+        else:
+            self.statements(fb, context, trees)
+        return fb.finish(self.namespace, None, function_name)
+
+    # statements
+
+    def statements(self, fb: FunctionBuilder, context: Context, trees: Sequence[n.Token]) -> None:
+        if not trees:
+            fb.emit("pass")
+        for tree in trees:
+            self.statement(fb, context, tree)
+
+    def statement(self, fb: FunctionBuilder, context: Context, tree: n.Token) -> None:
+        if isinstance(tree, n.Fault):
+            fb.emit(_raise_fault(tree), tree)
+            return
+        if isinstance(tree, n.Call):
+            form = SPECIAL_FORMS.get(tree.name)
+            if form is not None and self.environment.primitive(tree.name) is not None:
+                expr = form(self, fb, context, tree, True)
+                if expr is None:
+                    return
+                self._discard(fb, tree, expr)
+                return
+            info = self.environment.primitive(tree.name)
+            call = self.call(fb, context, tree)
+            if info is not None and info.outputs is False:
+                fb.emit(call)
+                return
+            self._discard(fb, tree, call)
+            return
+        self._discard(fb, tree, self.expression(fb, context, tree))
+
+    def _discard(self, fb: FunctionBuilder, tree: n.Token, expr: Expr) -> None:
+        """An instruction whose value nobody takes: an error if there is a value."""
+        temporary = fb.temporary("r")
+        fb.emit(build([f"{temporary} = ", expr]))
+        fb.emit(f"if {temporary} is not None: _dont_say({temporary})", tree)
+
+    def _is_expression(self, tree: n.Token) -> bool:
+        if isinstance(tree, n.Fault):
+            return False
+        if isinstance(tree, n.Call):
+            info = self.environment.primitive(tree.name)
+            return info is None or info.outputs is not False
+        return True
+
+    # expressions
+
+    def expression(
+        self, fb: FunctionBuilder, context: Context, tree: n.Token, caller: str = "?"
+    ) -> Expr:
+        if isinstance(tree, n.Literal):
+            return build([self.constant(tree)], tree)
+        if isinstance(tree, n.VarRef):
+            return build([f"V[{ascii(tree.name)}]"], tree)
+        if isinstance(tree, n.Operator):
+            return self.operator(fb, context, tree)
+        if isinstance(tree, n.Call):
+            return self.value_of_call(fb, context, tree, caller)
+        if isinstance(tree, n.Fault):
+            return build([f"({_raise_fault(tree)})"], tree)
+        raise TypeError(f"no compile rule for {type(tree).__name__}")
+
+    def constant(self, literal: n.Literal) -> str:
+        value = literal.value
+        if type(value) is tuple:
+            if literal.list_source is not None:
+                self.namespace["_list_sources"].setdefault(value, literal.list_source.items)
+            return ascii(value)
+        if type(value) is float:
+            return repr(value) if value == value and abs(value) != float("inf") else f"float({str(value)!r})"
+        return ascii(value)
+
+    def operator(self, fb: FunctionBuilder, context: Context, tree: n.Operator) -> Expr:
+        right = self.expression(fb, context, tree.right, tree.op)
+        if tree.left is None:
+            return build(["_neg(", right, ")"], tree)
+        left = self.expression(fb, context, tree.left, tree.op)
+        return build([OPERATORS[tree.op], "(", left, ", ", right, ")"], tree)
+
+    def condition(self, fb: FunctionBuilder, context: Context, tree: n.Token) -> Expr:
+        """Gives a Python truth expression for a Logo condition (true/false words)."""
+        if isinstance(tree, n.Operator) and tree.op in BOOL_OPERATORS and tree.left is not None:
+            left = self.expression(fb, context, tree.left, tree.op)
+            right = self.expression(fb, context, tree.right, tree.op)
+            return build([BOOL_OPERATORS[tree.op], "(", left, ", ", right, ")"], tree)
+        return build(["_truth(", self.expression(fb, context, tree), ")"], tree)
+
+    def value_of_call(
+        self, fb: FunctionBuilder, context: Context, tree: n.Call, caller: str = "?"
+    ) -> Expr:
+        """A call whose value is an input to something: it must output."""
+        info = self.environment.primitive(tree.name)
+        form = SPECIAL_FORMS.get(tree.name)
+        if form is not None and info is not None:
+            expr = form(self, fb, context, tree, False)
+            if expr is None:
+                return build([f"_didnt_output({ascii(tree.name)}, {ascii(caller)})"], tree)
+        else:
+            expr = self.call(fb, context, tree)
+        if info is not None and info.outputs is True:
+            return expr
+        temporary = "_t"
+        return build(
+            [f"({temporary} if ({temporary} := ", expr, f") is not None else "
+             f"_didnt_output({ascii(tree.name)}, {ascii(caller)}))"],
+            tree,
+        )
+
+    def call(self, fb: FunctionBuilder, context: Context, tree: n.Call) -> Expr:
+        info = self.environment.primitive(tree.name)
+        prefix = "P_" if info is not None else "U_"
+        parts: list[str | Expr] = [python_name(prefix, tree.name), "("]
+        for index, argument in enumerate(tree.args):
+            if index:
+                parts.append(", ")
+            parts.append(self.expression(fb, context, argument, tree.name))
+        parts.append(")")
+        return build(parts, tree)
+
+    def block(self, fb: FunctionBuilder, context: Context, literal: n.Token) -> bool:
+        """Compiles a literal list inline as statements; False when it is not literal."""
+        if not (isinstance(literal, n.Literal) and literal.list_source is not None):
+            return False
+        local_names = context.local_names
+        trees = treeify(literal.list_source.items, self.environment.arity_of, local_names)
+        self.statements(fb, context, trees)
+        return True
+
+    def inline_expression(
+        self, fb: FunctionBuilder, context: Context, literal: n.Token
+    ) -> Expr | None:
+        """Gives the expression of a literal list holding exactly one expression, else None."""
+        if not (isinstance(literal, n.Literal) and literal.list_source is not None):
+            return None
+        trees = treeify(literal.list_source.items, self.environment.arity_of, context.local_names)
+        if len(trees) != 1 or not self._is_expression(trees[0]):
+            return None
+        return self.value_of_call(fb, context, trees[0]) if isinstance(
+            trees[0], n.Call
+        ) else self.expression(fb, context, trees[0])
+
+
+def _raise_fault(fault: n.Fault) -> str:
+    data = ", ".join(f"{key}={ascii(value)}" for key, value in fault.data)
+    hint = f", hint={ascii(fault.hint)}" if fault.hint else ""
+    separator = ", " if data else ""
+    return f"_fault({ascii(fault.kind)}{separator}{data}{hint})"
+
+
+def _binds_locals(body: Sequence[n.Token]) -> bool:
+    """Whether a body may call `local` or `let`, so the procedure keeps a list of saved values."""
+    return any(
+        isinstance(token, n.Word) and token.name in ("local", "let")
+        or isinstance(token, n.ListLiteral) and _binds_locals(token.items)
+        for token in body
+    )
+
+
+def _let_names(body: Sequence[n.Token]) -> frozenset[str]:
+    """Names a procedure binds with `let [...]`: the words at even places of the list."""
+    names: set[str] = set()
+    for index, token in enumerate(body):
+        if isinstance(token, n.Word) and token.name == "let" and index + 1 < len(body):
+            following = body[index + 1]
+            if isinstance(following, n.ListLiteral):
+                names.update(str(word).lower() for word in following.value[0::2])
+    return frozenset(names)
+
+
+# --- from a Python failure back to the Logo source --------------------------------------------
+
+
+def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
+    """Fills in line, column and procedure from the innermost generated frame."""
+    innermost: tuple[CodeType, int] | None = None
+    while traceback is not None:
+        code = traceback.tb_frame.f_code
+        if code.co_filename in _SOURCE_MAPS:
+            innermost = (code, traceback.tb_lasti)
+        traceback = traceback.tb_next
+    if innermost is None:
+        return error
+    code, last_instruction = innermost
+    source_map = _SOURCE_MAPS[code.co_filename]
+    positions = list(code.co_positions())
+    index = last_instruction // 2
+    if index >= len(positions):
+        return error
+    line, _end_line, start, end = positions[index]
+    best: n.Token | None = None
+    best_width = None
+    for span_start, span_end, node in source_map.lines.get(line or -1, []):
+        if start is None or end is None:
+            break
+        if span_start <= start and end <= span_end:
+            width = span_end - span_start
+            if best_width is None or width < best_width:
+                best, best_width = node, width
+    if best is None:
+        candidates = source_map.lines.get(line or -1, [])
+        if candidates:
+            best = max(candidates, key=lambda span: span[1] - span[0])[2]
+    if best is not None:
+        error.locate(best.line, best.column, source_map.procedure)
+    else:
+        error.locate(None, None, source_map.procedure)
+    return error

@@ -1,0 +1,221 @@
+"""The control primitives that the compiler writes inline as Python statements.
+
+Each form gets the call's trees and either emits statements (returning None) or gives back
+an expression. When a list input is not a literal, the form falls back to calling the
+runtime primitive of the same name, which compiles the list when it runs.
+"""
+
+from __future__ import annotations
+
+from . import nodes as n
+from .compiler import Compiler, Context, Expr, FunctionBuilder, build, special_form
+from .treeify import let_pairs
+
+
+def _fallback(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call) -> Expr:
+    return compiler.call(fb, context, call)
+
+
+@special_form("output", "op")
+def compile_output(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                   statement: bool) -> Expr | None:
+    if not statement:
+        return None
+    value = compiler.expression(fb, context, call.args[0], call.name)
+    if context.kind == "procedure":
+        fb.emit(build(["return ", value]), call)
+    elif context.kind == "list":
+        fb.emit(build(["raise _OutputSignal(", value, ")"]), call)
+    else:
+        fb.emit(f"_fault('output_outside', name={ascii(call.name)})", call)
+    return None
+
+
+@special_form("stop")
+def compile_stop(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                 statement: bool) -> Expr | None:
+    if not statement:
+        return None
+    fb.emit("return None" if context.kind == "procedure" else "raise _StopSignal()", call)
+    return None
+
+
+@special_form("if")
+def compile_if(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+               statement: bool) -> Expr | None:
+    condition, body = call.args
+    if not statement or not _is_literal_list(body):
+        return _fallback(compiler, fb, context, call)
+    fb.emit(build(["if ", compiler.condition(fb, context, condition), ":"]), call)
+    _indented_block(compiler, fb, context, body)
+    return None
+
+
+@special_form("ifelse")
+def compile_ifelse(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                   statement: bool) -> Expr | None:
+    condition, when_true, when_false = call.args
+    if statement and _is_literal_list(when_true) and _is_literal_list(when_false):
+        fb.emit(build(["if ", compiler.condition(fb, context, condition), ":"]), call)
+        _indented_block(compiler, fb, context, when_true)
+        fb.emit("else:")
+        _indented_block(compiler, fb, context, when_false)
+        return None
+    if not statement:
+        true_value = compiler.inline_expression(fb, context, when_true)
+        false_value = compiler.inline_expression(fb, context, when_false)
+        if true_value is not None and false_value is not None:
+            test = compiler.condition(fb, context, condition)
+            return build(["(", true_value, " if ", test, " else ", false_value, ")"], call)
+    return _fallback(compiler, fb, context, call)
+
+
+@special_form("repeat")
+def compile_repeat(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                   statement: bool) -> Expr | None:
+    count, body = call.args
+    if not statement or not _is_literal_list(body):
+        return _fallback(compiler, fb, context, call)
+    times, saved, counter = fb.temporary("n"), fb.temporary("k"), fb.temporary("i")
+    fb.emit(build([f"{times} = _repeat_count(", compiler.expression(fb, context, count,
+                                                                     "repeat"), ")"]), call)
+    fb.emit(f"{saved} = _RT.repcount")
+    fb.emit("try:")
+    fb.depth += 1
+    fb.emit(f"for {counter} in range(1, {times} + 1):")
+    fb.depth += 1
+    fb.emit(f"_RT.repcount = {counter}")
+    context.loop_counters.append(counter)
+    try:
+        compiler.block(fb, context, body)
+    finally:
+        context.loop_counters.pop()
+    fb.depth -= 2
+    fb.emit("finally:")
+    fb.emit(f"    _RT.repcount = {saved}")
+    return None
+
+
+@special_form("repcount")
+def compile_repcount(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                     statement: bool) -> Expr | None:
+    counter = context.loop_counters[-1] if context.loop_counters else "_RT.repcount"
+    return build([counter], call)
+
+
+@special_form("while", "until")
+def compile_while(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                  statement: bool) -> Expr | None:
+    condition_list, body = call.args
+    test = compiler.inline_expression(fb, context, condition_list)
+    if not statement or test is None or not _is_literal_list(body):
+        return _fallback(compiler, fb, context, call)
+    negation = "not " if call.name == "until" else ""
+    fb.emit(build([f"while {negation}_truth(", test, "):"]), call)
+    _indented_block(compiler, fb, context, body)
+    return None
+
+
+@special_form("make")
+def compile_make(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                 statement: bool) -> Expr | None:
+    name, value = call.args
+    if not statement or not _is_literal_word(name):
+        return _fallback(compiler, fb, context, call)
+    key = ascii(str(name.value).lower())
+    fb.emit(build([f"V[{key}] = ", compiler.expression(fb, context, value, "make")]), call)
+    return None
+
+
+@special_form("thing")
+def compile_thing(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                  statement: bool) -> Expr | None:
+    (name,) = call.args
+    if not _is_literal_word(name):
+        return _fallback(compiler, fb, context, call)
+    return build([f"V[{ascii(str(name.value).lower())}]"], call)
+
+
+@special_form("local")
+def compile_local(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                  statement: bool) -> Expr | None:
+    if not statement or not all(_is_literal_word(a) or _is_literal_list(a) for a in call.args):
+        return _fallback(compiler, fb, context, call)
+    names: list[str] = []
+    for argument in call.args:
+        value = argument.value
+        names.extend(str(v).lower() for v in (value if type(value) is tuple else (value,)))
+    for name in names:
+        fb.emit(f"_local(V, _saved, {ascii(name)})", call)
+    return None
+
+
+@special_form("let")
+def compile_let(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                statement: bool) -> Expr | None:
+    (bindings,) = call.args
+    if not statement or not _is_literal_list(bindings):
+        return _fallback(compiler, fb, context, call)
+    pairs = let_pairs(bindings.list_source.items, compiler.environment.arity_of,
+                      context.local_names)
+    if isinstance(pairs, n.Fault):
+        compiler.statement(fb, context, pairs)
+        return None
+    for name, tree in pairs:
+        value = compiler.expression(fb, context, tree, "let")
+        temporary = fb.temporary("v")
+        # The value is computed before the name is made local: `let [x :x + 1]` reads the old x.
+        fb.emit(build([f"{temporary} = ", value]))
+        fb.emit(f"_local(V, _saved, {ascii(name)})", call)
+        fb.emit(f"V[{ascii(name)}] = {temporary}")
+    return None
+
+
+@special_form("carefully")
+def compile_carefully(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                      statement: bool) -> Expr | None:
+    attempt, recovery = call.args
+    if not statement or not (_is_literal_list(attempt) and _is_literal_list(recovery)):
+        return _fallback(compiler, fb, context, call)
+    fb.emit("try:", call)
+    _indented_block(compiler, fb, context, attempt)
+    fb.emit("except _LogoError as _error:")
+    fb.depth += 1
+    fb.emit("_RT.last_error = _error")
+    compiler.block(fb, context, recovery)
+    fb.depth -= 1
+    return None
+
+
+@special_form("run")
+def compile_run(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                statement: bool) -> Expr | None:
+    (body,) = call.args
+    if not statement or not _is_literal_list(body):
+        return _fallback(compiler, fb, context, call)
+    compiler.block(fb, context, body)
+    return None
+
+
+@special_form("ignore")
+def compile_ignore(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                   statement: bool) -> Expr | None:
+    if not statement:
+        return None
+    fb.emit(compiler.expression(fb, context, call.args[0], "ignore"), call)
+    return None
+
+
+def _indented_block(compiler: Compiler, fb: FunctionBuilder, context: Context,
+                    body: n.Token) -> None:
+    fb.depth += 1
+    compiler.block(fb, context, body)
+    fb.depth -= 1
+
+
+def _is_literal_list(tree: n.Token) -> bool:
+    return isinstance(tree, n.Literal) and tree.list_source is not None
+
+
+def _is_literal_word(tree: n.Token) -> bool:
+    return isinstance(tree, n.Literal) and type(tree.value) is str

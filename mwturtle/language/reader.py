@@ -1,0 +1,170 @@
+"""The reader: Logo text → our tokens, with lines, columns and list values.
+
+The lark grammar (`grammar.lark`) gives the lexical and bracket structure; this module turns
+lark's tokens into `nodes` at once, decides which minus signs are unary by UCBLogo's spacing
+rules, and rebuilds each list's words from the source text.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from functools import lru_cache
+from pathlib import Path
+
+from lark import Lark, Token as LarkToken, Tree
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from ..errors import LogoError
+from . import nodes as n
+from .values import Value, parse_number
+
+_PARSER = Lark(
+    (Path(__file__).parent / "grammar.lark").read_text(encoding="utf-8"),
+    parser="lalr",
+    lexer="contextual",
+    maybe_placeholders=False,
+)
+
+
+def read(text: str) -> list[n.Token]:
+    """Gives the tokens of a cell, lists already grouped; bracket errors are LogoErrors."""
+    try:
+        tree = _PARSER.parse(text)
+    except UnexpectedInput as error:
+        raise _bracket_error(error) from None
+    tokens = _convert(tree.children, text)
+    return _mark_unary_minus(tokens)
+
+
+def _bracket_error(error: UnexpectedInput) -> LogoError:
+    line, column = getattr(error, "line", None), getattr(error, "column", None)
+    if isinstance(error, UnexpectedEOF) or (
+        isinstance(error, UnexpectedToken) and error.token.type == "$END"
+    ):
+        return LogoError("missing_close_bracket", line=line, column=column)
+    if isinstance(error, UnexpectedToken) and error.token.type == "RSQB":
+        return LogoError("unexpected_close_bracket", line=line, column=column)
+    if isinstance(error, UnexpectedCharacters):
+        return LogoError("custom", text=f"can't read {error.char!r}", line=line, column=column)
+    return LogoError("custom", text="can't read this line", line=line, column=column)
+
+
+def _convert(children: list, text: str) -> list[n.Token]:
+    tokens: list[n.Token] = []
+    for child in children:
+        if isinstance(child, Tree):
+            tokens.append(_list_literal(child, text))
+        else:
+            tokens.append(_token(child))
+    return tokens
+
+
+def _where(tok: LarkToken) -> dict:
+    return {"line": tok.line, "column": tok.column, "start": tok.start_pos, "end": tok.end_pos}
+
+
+def _token(tok: LarkToken) -> n.Token:
+    kind, raw, where = tok.type, str(tok), _where(tok)
+    if kind == "NUMBER":
+        number = parse_number(raw)
+        return n.Number(value=number if number is not None else float(raw), **where)
+    if kind == "WORD":
+        return n.Word(name=raw.lower(), **where)
+    if kind == "QUOTED":
+        return n.Quoted(value=raw[1:], **where)
+    if kind == "VARIABLE":
+        return n.Variable(name=raw[1:].lower(), **where)
+    if kind == "TALKTO":
+        return n.TalkTo(name=raw[:-1].lower(), **where)
+    if kind == "INFIX":
+        return n.Infix(op=raw, **where)
+    if kind in ("LPAR", "RPAR"):
+        return n.Paren(opening=kind == "LPAR", **where)
+    if kind == "NEWLINE":
+        return n.Newline(**where)
+    return n.Stray(text=raw, **where)
+
+
+def _list_literal(tree: Tree, text: str) -> n.ListLiteral:
+    opening, *inner, closing = tree.children
+    items = [t for t in _convert(inner, text) if not isinstance(t, n.Newline)]
+    return n.ListLiteral(
+        value=_list_value(items, text),
+        items=tuple(_mark_unary_minus(items)),
+        line=opening.line,
+        column=opening.column,
+        start=opening.start_pos,
+        end=closing.end_pos,
+    )
+
+
+def _list_value(items: list[n.Token], text: str) -> tuple:
+    """Rebuild the list's words: tokens with no space between them form one word."""
+    words: list[Value] = []
+    run_start: n.Token | None = None
+    run_end: n.Token | None = None
+    for item in [*items, None]:
+        adjacent = (
+            item is not None
+            and not isinstance(item, n.ListLiteral)
+            and run_end is not None
+            and run_end.end == item.start
+        )
+        if adjacent:
+            run_end = item
+            continue
+        if run_start is not None and run_end is not None:
+            words.append(text[run_start.start : run_end.end])
+            run_start = run_end = None
+        if isinstance(item, n.ListLiteral):
+            words.append(item.value)
+        elif item is not None:
+            run_start = run_end = item
+    return tuple(words)
+
+
+def _mark_unary_minus(tokens: list[n.Token]) -> list[n.Token]:
+    """A minus with space before and none after is a sign (`sum 10 -4` is 6)."""
+    marked = list(tokens)
+    for index, tok in enumerate(tokens):
+        if not (isinstance(tok, n.Infix) and tok.op == "-"):
+            continue
+        before = tokens[index - 1] if index > 0 else None
+        after = tokens[index + 1] if index + 1 < len(tokens) else None
+        spaced_before = before is None or isinstance(before, n.Newline) or before.end != tok.start
+        tight_after = after is not None and after.start == tok.end
+        if spaced_before and tight_after:
+            marked[index] = n.Infix(
+                op="-", unary=True, line=tok.line, column=tok.column, start=tok.start, end=tok.end
+            )
+    return marked
+
+
+# --- run-parsing a list value that was built at run time ---------------------------------
+
+
+def tokens_of_value(value: tuple) -> list[n.Token]:
+    """Gives code tokens for a list value (what `run` runs): words are read again, numbers
+    stay the numbers they are (no loss of digits), sublists stay lists. Line 0: unknown."""
+    tokens: list[n.Token] = []
+    for item in value:
+        if type(item) is tuple:
+            tokens.append(
+                n.ListLiteral(value=item, items=tuple(tokens_of_value(item)), line=0, column=0)
+            )
+        elif type(item) is int or type(item) is float:
+            tokens.append(n.Number(value=item, line=0, column=0))
+        else:
+            tokens.extend(_word_tokens(str(item)))
+    return tokens
+
+
+@lru_cache(maxsize=4096)
+def _word_tokens(word: str) -> tuple[n.Token, ...]:
+    """Each word is read alone, so the spacing rules see a space around every word."""
+    try:
+        tree = _PARSER.parse(word)
+    except UnexpectedInput:
+        return (n.Word(name=word.lower(), line=0, column=0),)
+    tokens = _mark_unary_minus(_convert(tree.children, word))
+    return tuple(replace(tok, line=0, column=0) for tok in tokens)

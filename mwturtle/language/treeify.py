@@ -1,0 +1,249 @@
+"""Treeify: a flat run of tokens → instruction trees, resolving arity from the procedure table.
+
+This is UCBLogo's `paren_line`: a call outside parentheses takes its default number of
+inputs, inside parentheses everything up to the `)`; every input absorbs the infix operators
+that follow it (`print sqrt 9 + 16` prints 5). Infix priorities, lowest first:
+comparisons, `+ -`, `* /`, then the unary minus. All are left-associative.
+
+An instruction that cannot be treeified becomes a `Fault` node, and the instructions after it
+are dropped: running the block raises the error when it gets there, so the instructions
+before it still run, as in a Logo command centre.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+from ..errors import hint
+from . import nodes as n
+
+PRIORITY = {"=": 1, "<": 1, ">": 1, "<=": 1, ">=": 1, "<>": 1, "+": 2, "-": 2, "*": 3, "/": 3}
+
+
+@dataclass(frozen=True, slots=True)
+class Arity:
+    """How many inputs a procedure takes: at least, by default, at most (-1: no limit)."""
+
+    minimum: int
+    default: int
+    maximum: int
+
+    def admits(self, count: int) -> bool:
+        return count >= self.minimum and (self.maximum < 0 or count <= self.maximum)
+
+
+ArityLookup = Callable[[str], "Arity | None"]
+
+
+class _Fault(Exception):
+    def __init__(self, node: n.Fault) -> None:
+        self.node = node
+
+
+def _fault(at: n.Token, kind: str, hint: str | None = None, **data: str) -> _Fault:
+    return _Fault(
+        n.Fault(
+            kind=kind,
+            data=tuple(data.items()),
+            hint=hint,
+            line=at.line,
+            column=at.column,
+            start=at.start,
+            end=at.end,
+        )
+    )
+
+
+def treeify(
+    tokens: Sequence[n.Token],
+    arity_of: ArityLookup,
+    local_names: Iterable[str] = (),
+) -> list[n.Token]:
+    """Gives the instruction trees of a block; a `Fault` ends the list if one is found."""
+    return _Treeifier(tokens, arity_of, frozenset(local_names)).block()
+
+
+class _Treeifier:
+    def __init__(
+        self, tokens: Sequence[n.Token], arity_of: ArityLookup, local_names: frozenset[str]
+    ) -> None:
+        self.tokens = [t for t in tokens if not isinstance(t, n.Newline)]
+        self.position = 0
+        self.arity_of = arity_of
+        self.local_names = local_names
+
+    def peek(self) -> n.Token | None:
+        return self.tokens[self.position] if self.position < len(self.tokens) else None
+
+    def take(self) -> n.Token:
+        token = self.tokens[self.position]
+        self.position += 1
+        return token
+
+    def block(self) -> list[n.Token]:
+        instructions: list[n.Token] = []
+        while self.peek() is not None:
+            try:
+                instructions.append(self.instruction())
+            except _Fault as fault:
+                instructions.append(fault.node)
+                break
+        return instructions
+
+    def instruction(self) -> n.Token:
+        token = self.peek()
+        if isinstance(token, n.TalkTo):
+            self.take()
+            return n.Call(
+                name="talkto",
+                args=(n.Literal(value=token.name, line=token.line, column=token.column),),
+                line=token.line,
+                column=token.column,
+                start=token.start,
+                end=token.end,
+            )
+        if isinstance(token, n.Paren) and not token.opening:
+            raise _fault(token, "unexpected_close_paren")
+        return self.expression(0, caller=None)
+
+    def expression(self, minimum_priority: int, caller: str | None) -> n.Token:
+        left = self.operand(caller)
+        while True:
+            token = self.peek()
+            if not isinstance(token, n.Infix) or token.unary:
+                return left
+            priority = PRIORITY[token.op]
+            if priority < minimum_priority:
+                return left
+            self.take()
+            right = self.expression(priority + 1, caller=token.op)
+            left = n.Operator(
+                op=token.op,
+                left=left,
+                right=right,
+                line=token.line,
+                column=token.column,
+                start=token.start,
+                end=token.end,
+            )
+
+    def operand(self, caller: str | None) -> n.Token:
+        token = self.peek()
+        if token is None or (isinstance(token, n.Paren) and not token.opening):
+            if caller is None:
+                raise _fault(token or self.tokens[-1], "unexpected_close_paren")
+            at = token or self.tokens[-1]
+            raise _fault(at, "not_enough_inputs", hint=self._variable_hint(caller), name=caller)
+        self.take()
+        if isinstance(token, n.Number):
+            return n.Literal(value=token.value, **_at(token))
+        if isinstance(token, n.Quoted):
+            return n.Literal(value=token.value, **_at(token))
+        if isinstance(token, n.ListLiteral):
+            return n.Literal(value=token.value, list_source=token, **_at(token))
+        if isinstance(token, n.Variable):
+            return n.VarRef(name=token.name, **_at(token))
+        if isinstance(token, n.Infix):
+            if token.op == "-":
+                operand = self.operand(caller="-")
+                return n.Operator(op="-", left=None, right=operand, **_at(token))
+            raise _fault(token, "not_enough_inputs", name=token.op)
+        if isinstance(token, n.Paren):
+            return self.parenthesised(token)
+        if isinstance(token, n.Word):
+            return self.call(token, parenthesised=False)
+        if isinstance(token, n.TalkTo):
+            raise _fault(token, "custom", text=f"{token.name}, must begin an instruction")
+        raise _fault(token, "dont_know", name=getattr(token, "text", "?"))
+
+    def parenthesised(self, opening: n.Paren) -> n.Token:
+        token = self.peek()
+        if isinstance(token, n.Word):
+            self.take()
+            return self.call(token, parenthesised=True, opening=opening)
+        inner = self.expression(0, caller=None)
+        closing = self.peek()
+        if not (isinstance(closing, n.Paren) and not closing.opening):
+            if closing is None:
+                raise _fault(opening, "missing_close_paren")
+            raise _fault(closing, "custom", text="too much inside ()")
+        self.take()
+        return inner
+
+    def call(
+        self, word: n.Word, *, parenthesised: bool, opening: n.Paren | None = None
+    ) -> n.Call:
+        name = word.name
+        if name == "to":
+            raise _fault(word, "to_inside")
+        if name == "end":
+            raise _fault(word, "end_without_to")
+        arity = self.arity_of(name)
+        if arity is None:
+            raise _fault(word, "dont_know", hint=self._dash_hint(name), name=name)
+        args: list[n.Token] = []
+        if parenthesised:
+            while True:
+                token = self.peek()
+                if token is None:
+                    raise _fault(opening or word, "missing_close_paren")
+                if isinstance(token, n.Paren) and not token.opening:
+                    self.take()
+                    break
+                args.append(self.expression(0, caller=name))
+            if not arity.admits(len(args)):
+                kind = "not_enough_inputs" if len(args) < arity.minimum else "too_many_inputs"
+                raise _fault(word, kind, name=name)
+        else:
+            for _ in range(arity.default):
+                args.append(self.expression(0, caller=name))
+        return n.Call(name=name, args=tuple(args), **_at(word))
+
+    def _variable_hint(self, name: str) -> str | None:
+        return hint("did_you_mean_var", name=name) if name in self.local_names else None
+
+    def _dash_hint(self, name: str) -> str | None:
+        left, dash, right = name.partition("-")
+        if dash and self.arity_of(left) is None and left and right:
+            return hint("dash_in_name", left=left, right=right)
+        return None
+
+
+def _at(token: n.Token) -> dict:
+    return {"line": token.line, "column": token.column, "start": token.start, "end": token.end}
+
+
+def let_pairs(
+    tokens: Sequence[n.Token], arity_of: ArityLookup, local_names: Iterable[str] = ()
+) -> list[tuple[str, n.Token]] | n.Fault:
+    """Gives the (name, expression) pairs of a `let [n1 e1 n2 e2 ...]` list, or the Fault."""
+    reader = _Treeifier(tokens, arity_of, frozenset(local_names))
+    pairs: list[tuple[str, n.Token]] = []
+    try:
+        while reader.peek() is not None:
+            name_token = reader.take()
+            name = _let_name(name_token)
+            if name is None:
+                raise _fault(name_token, "doesnt_like", name="let", value=_token_text(name_token))
+            if reader.peek() is None:
+                raise _fault(name_token, "not_enough_inputs", name="let")
+            pairs.append((name, reader.expression(0, caller="let")))
+    except _Fault as fault:
+        return fault.node
+    return pairs
+
+
+def _let_name(token: n.Token) -> str | None:
+    if isinstance(token, n.Word):
+        return token.name
+    if isinstance(token, n.Quoted):
+        return token.value.lower()
+    return None
+
+
+def _token_text(token: n.Token) -> str:
+    for attribute in ("name", "value", "op", "text"):
+        if hasattr(token, attribute):
+            return str(getattr(token, attribute))
+    return "?"

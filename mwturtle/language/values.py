@@ -1,0 +1,100 @@
+"""Logo values in Python, and how Logo prints them.
+
+A Logo word is a Python `str` (or an `int`/`float` when it is a number that arithmetic made),
+a Logo list is a Python `tuple` of values. The booleans are the words ``"true"`` and
+``"false"``. Tuples are immutable like Logo lists, hashable (compiled blocks are cached by
+value) and `butfirst`/`fput` copy in C, which stays cheap for lists of thousands of items.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from typing import Union
+
+Value = Union[str, int, float, tuple]
+
+TRUE = "true"
+FALSE = "false"
+NUMBER_TYPES = (int, float)
+
+# A Logo word that reads as a number: the same forms the reader accepts as numeric literals.
+_NUMBER_WORD = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+
+
+def logo_bool(flag: bool) -> str:
+    """Gives the Logo word for a Python truth value."""
+    return TRUE if flag else FALSE
+
+
+def parse_number(word: str) -> int | float | None:
+    """Gives the number a word spells, or None when it is not a number."""
+    if not _NUMBER_WORD.fullmatch(word):
+        return None
+    if "." in word or "e" in word or "E" in word:
+        return float(word)
+    return int(word)
+
+
+def as_number(value: Value) -> int | float | None:
+    """Gives the value as a number when it is one (a number or a numeric word), else None."""
+    if type(value) is int or type(value) is float:
+        return value
+    if type(value) is str:
+        return parse_number(value)
+    return None
+
+
+def format_number(number: int | float) -> str:
+    """Gives the number as Logo prints it: integers without a point, 15 significant digits."""
+    if type(number) is int:
+        return str(number)
+    if math.isnan(number):
+        return "nan"
+    if math.isinf(number):
+        return "inf" if number > 0 else "-inf"
+    if number.is_integer() and abs(number) < 1e15:
+        return str(int(number))
+    text = f"{number:.15g}"
+    if "e" in text:
+        # UCBLogo writes 1e+20 and 1e-07 as C's %g does; Python's %g agrees already.
+        return text
+    return text
+
+
+def format_value(value: Value, *, top: bool = True, brackets: bool = False) -> str:
+    """Gives the printed form: `print` drops a list's outer brackets, `show` keeps them."""
+    kind = type(value)
+    if kind is str:
+        return value
+    if kind is int or kind is float:
+        return format_number(value)
+    if kind is tuple:
+        inner = " ".join(format_value(item, top=False) for item in value)
+        return inner if top and not brackets else f"[{inner}]"
+    return str(value)
+
+
+def show_form(value: Value) -> str:
+    """Gives the form `show` prints and error messages quote: lists keep their brackets."""
+    return format_value(value, brackets=True)
+
+
+def equal(a: Value, b: Value) -> bool:
+    """Gives Logo equality: numbers by value, words ignoring case, lists item by item."""
+    if a is b:
+        return True
+    number_a, number_b = as_number(a), as_number(b)
+    if number_a is not None and number_b is not None:
+        return number_a == number_b
+    kind_a, kind_b = type(a), type(b)
+    if kind_a is tuple or kind_b is tuple:
+        if kind_a is not kind_b or len(a) != len(b):
+            return False
+        return all(equal(x, y) for x, y in zip(a, b))
+    return format_value(a).lower() == format_value(b).lower()
+
+
+def is_word(value: Value) -> bool:
+    """Gives whether the value is a word (numbers are words too)."""
+    return type(value) is not tuple

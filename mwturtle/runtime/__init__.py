@@ -1,0 +1,1 @@
+"""The runtime: procedures, variables, primitives, and running compiled code."""

@@ -1,0 +1,288 @@
+"""The interpreter: the procedure table, the variables, and running a cell.
+
+It is the compiler's `Environment` (arity and primitive lookups) and fills the namespace the
+generated code runs in. Definitions are registered before a cell's instructions run, so a
+cell may call a procedure it defines further down. Any definition starts a new generation:
+a fresh namespace, so every cached tree is treeified again with the new arities.
+"""
+
+from __future__ import annotations
+
+import functools
+import random
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from ..errors import LogoError
+from ..language import forms  # noqa: F401 - registers the inline control forms
+from ..language import nodes as n
+from ..language.compiler import (
+    Compiler,
+    Environment,
+    OutputSignal,
+    PrimitiveInfo,
+    StopSignal,
+    locate,
+    python_name,
+)
+from ..language.definitions import Definition, split_definitions
+from ..language.reader import read, tokens_of_value
+from ..language.treeify import Arity
+from ..language.values import Value, show_form
+from .primitives import Primitive, all_primitives
+from .primitives.control import repeat_count
+from .primitives.logic import truth
+from .primitives.math import OPERATOR_FUNCTIONS
+
+# Logo recursion runs on Python frames; 10 000 nested Logo calls must work.
+RECURSION_LIMIT = 40_000
+# Lists run from primitives (`run :x`) re-enter the Python interpreter through C and use the
+# C stack, so their nesting gets a tighter limit of its own.
+NESTED_RUN_LIMIT = 2_000
+
+_UNBOUND = object()
+
+
+class Variables(dict):
+    """Every variable's current value (shallow binding); a missing one is a Logo error."""
+
+    __slots__ = ()
+
+    def __missing__(self, name: str) -> Value:
+        raise LogoError("no_value", name=name)
+
+
+@dataclass
+class Procedure:
+    """A user procedure: its definition and, once it has run, its compiled function."""
+
+    definition: Definition
+
+    @property
+    def arity(self) -> Arity:
+        count = len(self.definition.inputs)
+        return Arity(count, count, count)
+
+
+def _restore(variables: Variables, saved: list[tuple[str, Any]]) -> None:
+    for name, value in reversed(saved):
+        if value is _UNBOUND:
+            variables.pop(name, None)
+        else:
+            variables[name] = value
+    saved.clear()
+
+
+def _local(variables: Variables, saved: list[tuple[str, Any]], name: str) -> None:
+    saved.append((name, variables.pop(name, _UNBOUND)))
+
+
+def _dont_say(value: Value) -> None:
+    raise LogoError("dont_say", value=show_form(value))
+
+
+def _didnt_output(name: str, caller: str) -> None:
+    raise LogoError("didnt_output", name=name, caller=caller)
+
+
+def _no_input(procedure: str, variable: str) -> None:
+    raise LogoError("custom", text=f"{procedure} got no value for :{variable}")
+
+
+def _fault(kind: str, hint: str | None = None, **data: str) -> None:
+    raise LogoError(kind, hint=hint, **data)
+
+
+class Interpreter(Environment):
+    """Runs Logo source: keeps procedures and variables between runs."""
+
+    def __init__(self, seed: int = 0) -> None:
+        self.primitives: dict[str, Primitive] = all_primitives()
+        self.procedures: dict[str, Procedure] = {}
+        self.variables = Variables()
+        self.random = random.Random(seed)
+        self.repcount = -1
+        self.last_error: LogoError | None = None
+        self.toplevel_saved: list[tuple[str, Any]] = []
+        self.on_output: Callable[[str], None] | None = None
+        self._output: list[str] = []
+        self._run_depth = 0
+        self._primitive_info = {
+            name: PrimitiveInfo(entry.name, entry.arity, entry.outputs)
+            for name, entry in self.primitives.items()
+        }
+        self._new_generation()
+
+    # --- Environment ---------------------------------------------------------------------
+
+    def arity_of(self, name: str) -> Arity | None:
+        entry = self.primitives.get(name)
+        if entry is not None:
+            return entry.arity
+        procedure = self.procedures.get(name)
+        return procedure.arity if procedure is not None else None
+
+    def primitive(self, name: str) -> PrimitiveInfo | None:
+        return self._primitive_info.get(name)
+
+    # --- namespace -----------------------------------------------------------------------
+
+    def _new_generation(self) -> None:
+        namespace: dict[str, Any] = {
+            "__builtins__": {"range": range, "float": float},
+            "_V": self.variables,
+            "_RT": self,
+            "_UNBOUND": _UNBOUND,
+            "_restore": _restore,
+            "_local": _local,
+            "_dont_say": _dont_say,
+            "_didnt_output": _didnt_output,
+            "_no_input": _no_input,
+            "_fault": _fault,
+            "_truth": truth,
+            "_repeat_count": repeat_count,
+            "_OutputSignal": OutputSignal,
+            "_StopSignal": StopSignal,
+            "_LogoError": LogoError,
+            "_list_sources": {},
+            **OPERATOR_FUNCTIONS,
+        }
+        for name, entry in self.primitives.items():
+            function = entry.function
+            if entry.needs_runtime:
+                function = functools.partial(function, self)
+            namespace[python_name("P_", name)] = function
+        for name in self.procedures:
+            namespace[python_name("U_", name)] = self._compile_on_first_call(name)
+        self.namespace = namespace
+        self.compiler = Compiler(self, namespace)
+        self._compiled_lists: dict[tuple, Callable[[], Any]] = {}
+
+    def _compile_on_first_call(self, name: str) -> Callable[..., Any]:
+        def first_call(*arguments: Any) -> Any:
+            definition = self.procedures[name].definition
+            function = self.compiler.compile_procedure(name, definition.inputs, definition.body)
+            self.namespace[python_name("U_", name)] = function
+            return function(*arguments)
+
+        return first_call
+
+    def define(self, definition: Definition, *, start_generation: bool = True) -> None:
+        """Adds or replaces a procedure; primitives cannot be redefined."""
+        if definition.name in self.primitives:
+            raise LogoError(
+                "is_primitive",
+                name=definition.name,
+                line=definition.line,
+                column=definition.column,
+            )
+        self.procedures[definition.name] = Procedure(definition)
+        if start_generation:
+            self._new_generation()
+
+    # --- running -------------------------------------------------------------------------
+
+    def write(self, text: str) -> None:
+        """Takes what print, show and type write."""
+        self._output.append(text)
+        if self.on_output is not None:
+            self.on_output(text)
+
+    def take_output(self) -> str:
+        """Gives what was written since the last call, and forgets it."""
+        text = "".join(self._output)
+        self._output.clear()
+        return text
+
+    def compiled_list(self, value: tuple) -> Callable[[], Any]:
+        """Gives the function that runs a list (compiled once per generation and value)."""
+        function = self._compiled_lists.get(value)
+        if function is None:
+            tokens = self.namespace["_list_sources"].get(value)
+            if tokens is None:
+                tokens = tokens_of_value(value)
+            function = self.compiler.compile_list(tokens)
+            self._compiled_lists[value] = function
+        return function
+
+    def run_list(self, value: tuple) -> Any:
+        """Runs a list of instructions and gives back its value (None if it has none)."""
+        function = self.compiled_list(value)
+        self._run_depth += 1
+        try:
+            if self._run_depth > NESTED_RUN_LIMIT:
+                raise LogoError("stack_overflow")
+            return function()
+        finally:
+            self._run_depth -= 1
+
+    def check_result(self, result: Any) -> None:
+        """An instruction list run as a command must not leave a value behind."""
+        if result is not None:
+            _dont_say(result)
+
+    def make_local(self, name: str) -> None:
+        """`local` outside compiled code: the variable belongs to the cell."""
+        _local(self.variables, self.toplevel_saved, name)
+
+    def run_let(self, bindings: tuple) -> None:
+        """`let` with a list built at run time: compile `let [...]` as a one-line list."""
+        tokens = [
+            n.Word(name="let", line=0, column=0),
+            n.ListLiteral(value=bindings, items=tuple(tokens_of_value(bindings)), line=0, column=0),
+        ]
+        self.check_result(self.compiler.compile_list(tokens)())
+
+    def run(self, source: str) -> str:
+        """Runs a cell: defines its procedures, then runs its instructions.
+
+        Gives back what the cell printed. A Logo error is raised as `LogoError` (with
+        `.output`, what was printed before it); everything defined before it stays.
+        """
+        self._output.clear()
+        try:
+            tokens = read(source)
+            definitions, instructions, definition_error = split_definitions(tokens)
+            for definition in definitions:
+                self.define(definition, start_generation=False)
+            if definitions:
+                self._new_generation()
+            if definition_error is not None:
+                raise definition_error
+            self.execute(lambda: self.compiler.compile_list(instructions, toplevel=True))
+        except LogoError as error:
+            error.output = self.take_output()  # type: ignore[attr-defined]
+            raise
+        return self.take_output()
+
+    def execute(self, make_function: Callable[[], Callable[[], Any]]) -> Any:
+        """Compiles and calls a function of compiled Logo, turning every failure into a
+        located LogoError and leaving the project usable."""
+        previous_limit = sys.getrecursionlimit()
+        sys.setrecursionlimit(max(previous_limit, RECURSION_LIMIT))
+        try:
+            result = make_function()()
+            self.check_result(result)
+            return result
+        except StopSignal:
+            return None
+        except OutputSignal:
+            raise LogoError("output_outside", name="output") from None
+        except LogoError as error:
+            raise locate(error, error.__traceback__) from None
+        except RecursionError as error:
+            raise locate(LogoError("stack_overflow"), error.__traceback__) from None
+        except KeyboardInterrupt as interrupt:
+            raise locate(LogoError("stopped"), interrupt.__traceback__) from None
+        except OverflowError as error:
+            overflow = LogoError("custom", text="number too big")
+            raise locate(overflow, error.__traceback__) from None
+        except Exception as error:  # noqa: BLE001 - a bug of ours must not look like a crash
+            internal = LogoError("custom", text=f"internal error: {type(error).__name__}: {error}")
+            internal.kind = "internal"
+            raise locate(internal, error.__traceback__) from None
+        finally:
+            self._run_depth = 0
+            sys.setrecursionlimit(previous_limit)

@@ -1,0 +1,72 @@
+"""The primitive table: name → arity, whether it outputs, and the Python function.
+
+Each family module registers its primitives with `@primitive(...)` when imported;
+`all_primitives()` imports them all and gives the table.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from ...errors import LogoError
+from ...language.treeify import Arity
+from ...language.values import show_form
+
+
+@dataclass(frozen=True)
+class Primitive:
+    """One primitive: its names, arity, output behaviour and function.
+
+    `outputs` is True for reporters, False for commands, None when it depends on the inputs
+    (`run`, `ifelse`). A function with `needs_runtime` takes the interpreter first.
+    """
+
+    name: str
+    arity: Arity
+    outputs: bool | None
+    function: Callable[..., Any]
+    needs_runtime: bool = False
+    doc: str = ""
+
+
+PRIMITIVES: dict[str, Primitive] = {}
+
+
+def primitive(
+    *names: str,
+    arity: tuple[int, int, int],
+    outputs: bool | None = True,
+    needs_runtime: bool = False,
+) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Registers a function as the primitive `names[0]`, the other names being aliases."""
+
+    def register(function: Callable[..., Any]) -> Callable[..., Any]:
+        entry = Primitive(
+            name=names[0],
+            arity=Arity(*arity),
+            outputs=outputs,
+            function=function,
+            needs_runtime=needs_runtime,
+            doc=(function.__doc__ or "").strip(),
+        )
+        for name in names:
+            PRIMITIVES[name] = entry
+        return function
+
+    return register
+
+
+def all_primitives() -> dict[str, Primitive]:
+    """Gives the whole table, every family loaded."""
+    from . import control, lists, logic, math, output, variables  # noqa: F401 - they register
+
+    return PRIMITIVES
+
+
+def doesnt_like(name: str, value: Any) -> LogoError:
+    """The error for an input of the wrong kind, worded as Logo does."""
+    if value is None:
+        return LogoError("custom", text=f"{name} got no input (something didn't output)")
+    return LogoError("doesnt_like", name=name, value=show_form(value))

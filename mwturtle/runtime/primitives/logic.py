@@ -1,0 +1,68 @@
+"""Logic: and, or, not, equal?. The booleans are the words true and false."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ...language.values import FALSE, TRUE, Value, equal, logo_bool
+from . import doesnt_like, primitive
+
+
+def truth(value: Any, name: str = "if") -> bool:
+    """Gives the Python bool of a Logo truth value, or raises `name doesn't like ...`."""
+    if value is TRUE:
+        return True
+    if value is FALSE:
+        return False
+    if type(value) is str:
+        lowered = value.lower()
+        if lowered == TRUE:
+            return True
+        if lowered == FALSE:
+            return False
+    raise doesnt_like(name, value)
+
+
+@primitive("and", arity=(0, 2, -1), needs_runtime=True)
+def and_(runtime: Any, *values: Value) -> str:
+    """and a b, (and a b c ...): true if every input is true. A list input is run only
+    when the ones before it were true."""
+    for value in values:
+        if not truth(runtime.run_list(value) if type(value) is tuple else value, "and"):
+            return FALSE
+    return TRUE
+
+
+@primitive("or", arity=(0, 2, -1), needs_runtime=True)
+def or_(runtime: Any, *values: Value) -> str:
+    """or a b, (or a b c ...): true if any input is true. A list input is run only when
+    the ones before it were false."""
+    for value in values:
+        if truth(runtime.run_list(value) if type(value) is tuple else value, "or"):
+            return TRUE
+    return FALSE
+
+
+@primitive("not", arity=(1, 1, 1))
+def not_(value: Value) -> str:
+    """not a: true if a is false, false if a is true."""
+    return FALSE if truth(value, "not") else TRUE
+
+
+@primitive("equal?", "equalp", arity=(2, 2, 2))
+def equal_p(a: Value, b: Value) -> str:
+    """equal? a b: true if a and b are equal (numbers by value, words ignoring case, lists
+    item by item). Infix: a = b."""
+    return logo_bool(equal(a, b))
+
+
+@primitive("true", arity=(0, 0, 0))
+def true() -> str:
+    """true: the word true."""
+    return TRUE
+
+
+@primitive("false", arity=(0, 0, 0))
+def false() -> str:
+    """false: the word false."""
+    return FALSE

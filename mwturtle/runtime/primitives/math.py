@@ -1,0 +1,374 @@
+"""Arithmetic and comparison: the infix operators of compiled code and the math primitives.
+
+Integers stay integers while they fit in 64 bits (as in UCBLogo), then become floats.
+Angles are in degrees. The operator helpers try the plain Python operation first and only
+look at types when the result is not a number, which keeps `:n - 1` one call.
+"""
+
+from __future__ import annotations
+
+import math
+import random as _random_module
+from typing import Any
+
+from ...errors import LogoError
+from ...language.values import FALSE, TRUE, Value, as_number, equal
+from . import doesnt_like, primitive
+
+_INT64 = 2**63
+
+
+def number(name: str, value: Value) -> int | float:
+    """Gives the value as a number, or raises `name doesn't like ... as input`."""
+    kind = type(value)
+    if kind is int or kind is float:
+        return value
+    converted = as_number(value) if kind is str else None
+    if converted is None:
+        raise doesnt_like(name, value)
+    return converted
+
+
+def integer(name: str, value: Value) -> int:
+    """Gives the value as an integer (3.0 is 3), or raises the Logo error."""
+    converted = number(name, value)
+    if type(converted) is float:
+        if not converted.is_integer():
+            raise doesnt_like(name, value)
+        return int(converted)
+    return converted
+
+
+def _fit(result: int | float) -> int | float:
+    if type(result) is int and not -_INT64 <= result < _INT64:
+        return float(result)
+    return result
+
+
+# --- infix operators (named in compiler.OPERATORS) -------------------------------------------
+
+
+def _slow(op: str, a: Value, b: Value) -> int | float:
+    x, y = number(op, a), number(op, b)
+    if op == "+":
+        return x + y
+    if op == "-":
+        return x - y
+    if op == "*":
+        return _fit(x * y)
+    return op_div(x, y)
+
+
+def op_add(a: Any, b: Any) -> Any:
+    try:
+        result = a + b
+    except TypeError:
+        return _slow("+", a, b)
+    if result.__class__ is int or result.__class__ is float:
+        return result
+    return _slow("+", a, b)
+
+
+def op_sub(a: Any, b: Any) -> Any:
+    try:
+        result = a - b
+    except TypeError:
+        return _slow("-", a, b)
+    if result.__class__ is int or result.__class__ is float:
+        return result
+    return _slow("-", a, b)
+
+
+def op_mul(a: Any, b: Any) -> Any:
+    if (a.__class__ is float or a.__class__ is int) and (
+        b.__class__ is float or b.__class__ is int
+    ):
+        return _fit(a * b)
+    return _slow("*", a, b)
+
+
+def op_div(a: Any, b: Any) -> Any:
+    if not (a.__class__ is float or a.__class__ is int) or not (
+        b.__class__ is float or b.__class__ is int
+    ):
+        return _slow("/", a, b)
+    if b == 0:
+        raise LogoError("divide_by_zero", name="/")
+    return a / b
+
+
+def op_neg(a: Any) -> Any:
+    if a.__class__ is int or a.__class__ is float:
+        return -a
+    return -number("-", a)
+
+
+def _compare(op: str, a: Any, b: Any) -> tuple[int | float, int | float]:
+    if (a.__class__ is int or a.__class__ is float) and (b.__class__ is int or b.__class__ is float):
+        return a, b
+    return number(op, a), number(op, b)
+
+
+def op_lt_b(a: Any, b: Any) -> bool:
+    x, y = _compare("<", a, b)
+    return x < y
+
+
+def op_gt_b(a: Any, b: Any) -> bool:
+    x, y = _compare(">", a, b)
+    return x > y
+
+
+def op_le_b(a: Any, b: Any) -> bool:
+    x, y = _compare("<=", a, b)
+    return x <= y
+
+
+def op_ge_b(a: Any, b: Any) -> bool:
+    x, y = _compare(">=", a, b)
+    return x >= y
+
+
+def op_eq_b(a: Any, b: Any) -> bool:
+    return equal(a, b)
+
+
+def op_ne_b(a: Any, b: Any) -> bool:
+    return not equal(a, b)
+
+
+def op_lt(a: Any, b: Any) -> str:
+    return TRUE if op_lt_b(a, b) else FALSE
+
+
+def op_gt(a: Any, b: Any) -> str:
+    return TRUE if op_gt_b(a, b) else FALSE
+
+
+def op_le(a: Any, b: Any) -> str:
+    return TRUE if op_le_b(a, b) else FALSE
+
+
+def op_ge(a: Any, b: Any) -> str:
+    return TRUE if op_ge_b(a, b) else FALSE
+
+
+def op_eq(a: Any, b: Any) -> str:
+    return TRUE if equal(a, b) else FALSE
+
+
+def op_ne(a: Any, b: Any) -> str:
+    return FALSE if equal(a, b) else TRUE
+
+
+OPERATOR_FUNCTIONS = {
+    "_add": op_add,
+    "_sub": op_sub,
+    "_mul": op_mul,
+    "_div": op_div,
+    "_neg": op_neg,
+    "_eq": op_eq,
+    "_ne": op_ne,
+    "_lt": op_lt,
+    "_gt": op_gt,
+    "_le": op_le,
+    "_ge": op_ge,
+    "_eq_b": op_eq_b,
+    "_ne_b": op_ne_b,
+    "_lt_b": op_lt_b,
+    "_gt_b": op_gt_b,
+    "_le_b": op_le_b,
+    "_ge_b": op_ge_b,
+}
+
+
+# --- primitives ----------------------------------------------------------------------------
+
+
+@primitive("sum", arity=(0, 2, -1))
+def sum_(*values: Value) -> int | float:
+    """sum a b, (sum a b c ...): the sum of its inputs. Infix: a + b."""
+    total: int | float = 0
+    for value in values:
+        total += number("sum", value)
+    return _fit(total)
+
+
+@primitive("difference", arity=(2, 2, 2))
+def difference(a: Value, b: Value) -> int | float:
+    """difference a b: a minus b. Infix: a - b."""
+    return number("difference", a) - number("difference", b)
+
+
+@primitive("product", arity=(0, 2, -1))
+def product(*values: Value) -> int | float:
+    """product a b, (product a b c ...): the product of its inputs. Infix: a * b."""
+    result: int | float = 1
+    for value in values:
+        result = _fit(result * number("product", value))
+    return result
+
+
+@primitive("quotient", arity=(1, 2, 2))
+def quotient(a: Value, b: Value | None = None) -> int | float:
+    """quotient a b: a divided by b; (quotient b) is 1 / b. Infix: a / b."""
+    if b is None:
+        a, b = 1, a
+    x, y = number("quotient", a), number("quotient", b)
+    if y == 0:
+        raise LogoError("divide_by_zero", name="quotient")
+    return op_div(x, y)
+
+
+@primitive("remainder", arity=(2, 2, 2))
+def remainder(a: Value, b: Value) -> int | float:
+    """remainder a b: what is left of a after dividing by b; its sign is a's."""
+    x, y = number("remainder", a), number("remainder", b)
+    if y == 0:
+        raise LogoError("divide_by_zero", name="remainder")
+    if type(x) is float or type(y) is float:
+        return math.fmod(x, y)
+    magnitude = abs(x) % abs(y)
+    return magnitude if x >= 0 else -magnitude
+
+
+@primitive("modulo", arity=(2, 2, 2))
+def modulo(a: Value, b: Value) -> int | float:
+    """modulo a b: a modulo b; its sign is b's."""
+    x, y = number("modulo", a), number("modulo", b)
+    if y == 0:
+        raise LogoError("divide_by_zero", name="modulo")
+    return x % y
+
+
+@primitive("minus", arity=(1, 1, 1))
+def minus(a: Value) -> int | float:
+    """minus a: the negative of a (minus 3 + 4 is -7; - 3 + 4 is 1)."""
+    return -number("minus", a)
+
+
+@primitive("abs", arity=(1, 1, 1))
+def abs_(a: Value) -> int | float:
+    """abs a: the absolute value of a."""
+    return abs(number("abs", a))
+
+
+@primitive("int", arity=(1, 1, 1))
+def int_(a: Value) -> int:
+    """int a: a with its fraction dropped, toward zero (int -3.7 is -3)."""
+    value = number("int", a)
+    if isinstance(value, float) and not math.isfinite(value):
+        raise doesnt_like("int", a)
+    return _fit(int(value))
+
+
+@primitive("round", arity=(1, 1, 1))
+def round_(a: Value) -> int:
+    """round a: the nearest integer; halves round away from zero (round 2.5 is 3)."""
+    value = number("round", a)
+    if isinstance(value, float) and not math.isfinite(value):
+        raise doesnt_like("round", a)
+    return _fit(int(math.floor(abs(value) + 0.5)) * (1 if value >= 0 else -1))
+
+
+@primitive("sqrt", arity=(1, 1, 1))
+def sqrt(a: Value) -> float:
+    """sqrt a: the square root of a (a must not be negative)."""
+    value = number("sqrt", a)
+    if value < 0:
+        raise doesnt_like("sqrt", a)
+    return math.sqrt(value)
+
+
+@primitive("power", arity=(2, 2, 2))
+def power(a: Value, b: Value) -> int | float:
+    """power a b: a to the power b."""
+    base, exponent = number("power", a), number("power", b)
+    if base < 0 and not float(exponent).is_integer():
+        raise doesnt_like("power", b)
+    if base == 0 and exponent < 0:
+        raise LogoError("divide_by_zero", name="power")
+    try:
+        if type(base) is int and type(exponent) is int and exponent >= 0:
+            return _fit(base**exponent)
+        return float(base) ** float(exponent)
+    except OverflowError:
+        return math.inf
+
+
+@primitive("exp", arity=(1, 1, 1))
+def exp(a: Value) -> float:
+    """exp a: e to the power a."""
+    try:
+        return math.exp(number("exp", a))
+    except OverflowError:
+        return math.inf
+
+
+@primitive("ln", arity=(1, 1, 1))
+def ln(a: Value) -> float:
+    """ln a: the natural logarithm of a (a > 0)."""
+    value = number("ln", a)
+    if value <= 0:
+        raise doesnt_like("ln", a)
+    return math.log(value)
+
+
+@primitive("log10", arity=(1, 1, 1))
+def log10(a: Value) -> float:
+    """log10 a: the logarithm of a to base ten (a > 0)."""
+    value = number("log10", a)
+    if value <= 0:
+        raise doesnt_like("log10", a)
+    return math.log10(value)
+
+
+def _degrees_function(name: str, function: Any) -> Any:
+    def trigonometric(a: Value) -> float:
+        value = number(name, a)
+        if not math.isfinite(value):
+            raise doesnt_like(name, a)
+        return function(math.radians(value))
+
+    return trigonometric
+
+
+primitive("sin", arity=(1, 1, 1))(_degrees_function("sin", math.sin))
+primitive("cos", arity=(1, 1, 1))(_degrees_function("cos", math.cos))
+primitive("tan", arity=(1, 1, 1))(_degrees_function("tan", math.tan))
+
+
+@primitive("arctan", arity=(1, 1, 2))
+def arctan(a: Value, b: Value | None = None) -> float:
+    """arctan a: the angle in degrees whose tangent is a; (arctan x y): the angle of the
+    point [x y] from the x axis, counterclockwise, in -180..180."""
+    if b is None:
+        return math.degrees(math.atan(number("arctan", a)))
+    return math.degrees(math.atan2(number("arctan", b), number("arctan", a)))
+
+
+@primitive("pi", arity=(0, 0, 0))
+def pi() -> float:
+    """pi: 3.14159265358979."""
+    return math.pi
+
+
+@primitive("random", arity=(1, 1, 2), needs_runtime=True)
+def random(runtime: Any, a: Value, b: Value | None = None) -> int:
+    """random n: a whole number from 0 to n - 1; (random a b): from a to b inclusive."""
+    rng: _random_module.Random = runtime.random
+    if b is None:
+        limit = integer("random", a)
+        if limit <= 0:
+            raise doesnt_like("random", a)
+        return rng.randrange(limit)
+    low, high = integer("random", a), integer("random", b)
+    if high < low:
+        raise doesnt_like("random", b)
+    return rng.randint(low, high)
+
+
+@primitive("rerandom", arity=(0, 0, 1), outputs=False, needs_runtime=True)
+def rerandom(runtime: Any, seed: Value | None = None) -> None:
+    """rerandom, (rerandom seed): restart the random numbers, so they repeat."""
+    runtime.random.seed(0 if seed is None else integer("rerandom", seed))

@@ -1,0 +1,55 @@
+"""Variables: make, thing, local, let, name?. Inputs and locals are dynamically scoped."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ...errors import LogoError
+from ...language.values import Value, logo_bool
+from . import doesnt_like, primitive
+
+
+def _name(primitive_name: str, value: Value) -> str:
+    if type(value) is tuple or value == "":
+        raise doesnt_like(primitive_name, value)
+    return str(value).lower()
+
+
+@primitive("make", arity=(2, 2, 2), outputs=False, needs_runtime=True)
+def make(runtime: Any, name: Value, value: Value) -> None:
+    """make "name value: give the variable a value (a new variable is global)."""
+    runtime.variables[_name("make", name)] = value
+
+
+@primitive("thing", arity=(1, 1, 1), needs_runtime=True)
+def thing(runtime: Any, name: Value) -> Value:
+    """thing "name: the value of the variable; :name is short for it."""
+    return runtime.variables[_name("thing", name)]
+
+
+@primitive("local", arity=(1, 1, -1), outputs=False, needs_runtime=True)
+def local(runtime: Any, *names: Value) -> None:
+    """local "name, local [a b]: make variables that belong to the running procedure."""
+    for value in names:
+        for name in value if type(value) is tuple else (value,):
+            runtime.make_local(_name("local", name))
+
+
+@primitive("let", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def let(runtime: Any, bindings: Value) -> None:
+    """let [name1 value1 name2 value2 ...]: make local variables one after the other; each
+    value is an expression that may use the names before it."""
+    if type(bindings) is not tuple:
+        raise doesnt_like("let", bindings)
+    runtime.run_let(bindings)
+
+
+@primitive("name?", "namep", arity=(1, 1, 1), needs_runtime=True)
+def name_p(runtime: Any, name: Value) -> str:
+    """name? "name: true if the variable has a value."""
+    return logo_bool(_name("name?", name) in runtime.variables)
+
+
+def no_value(name: str) -> LogoError:
+    """The error for reading a variable that has no value."""
+    return LogoError("no_value", name=name)

@@ -1,0 +1,1 @@
+"""Views of a recording: the observer transform and the static renderers (PNG, SVG)."""
