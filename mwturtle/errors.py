@@ -98,6 +98,6 @@ class LogoError(Exception):
         return where + str(self)
 
 
-def hint(name: str, **data: Any) -> str:
+def hint(key: str, **data: Any) -> str:
     """The text of one of the `HINTS`."""
-    return HINTS[name].format(**data)
+    return HINTS[key].format(**data)

@@ -22,6 +22,7 @@ Namespace names the generated code expects: ``_V`` the variables, ``_RT`` the ru
 from __future__ import annotations
 
 import itertools
+import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -208,9 +209,9 @@ class Compiler:
         uses_locals = _binds_locals(body)
         fb.emit("_saved = []" if uses_locals else "_saved = None")
         for index, variable in enumerate(inputs):
-            fb.emit(f"if a{index} is None: _no_input({ascii(name)}, {ascii(variable)})")
-            fb.emit(f"s{index} = V.get({ascii(variable)}, _UNBOUND)")
-            fb.emit(f"V[{ascii(variable)}] = a{index}")
+            fb.emit(f"if a{index} is None: _no_input({name!a}, {variable!a})")
+            fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
+            fb.emit(f"V[{variable!a}] = a{index}")
         fb.emit("try:")
         fb.depth += 1
         self.statements(fb, context, trees)
@@ -226,8 +227,8 @@ class Compiler:
             fb.emit("_restore(V, _saved)")
         # Restored last-bound first, so a name given twice ends with its outer value.
         for index, variable in reversed(list(enumerate(inputs))):
-            fb.emit(f"if s{index} is _UNBOUND: V.pop({ascii(variable)}, None)")
-            fb.emit(f"else: V[{ascii(variable)}] = s{index}")
+            fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
+            fb.emit(f"else: V[{variable!a}] = s{index}")
         if not inputs and not uses_locals:
             fb.emit("pass")
         fb.depth -= 1
@@ -242,9 +243,9 @@ class Compiler:
         fb = FunctionBuilder(f"def {function_name}():")
         fb.emit("V = _V")
         fb.emit("_saved = _RT.toplevel_saved")
-        if trees and self._is_expression(trees[-1]):
+        if trees and not toplevel and self._is_expression(trees[-1]):
             self.statements(fb, context, trees[:-1])
-            fb.emit(build(["return ", self.expression(fb, context, trees[-1])]))
+            fb.emit(build(["return ", self.raw_value(fb, context, trees[-1])]))
         else:
             self.statements(fb, context, trees)
         return fb.finish(self.namespace, None, function_name)
@@ -300,7 +301,7 @@ class Compiler:
         if isinstance(tree, n.Literal):
             return build([self.constant(tree)], tree)
         if isinstance(tree, n.VarRef):
-            return build([f"V[{ascii(tree.name)}]"], tree)
+            return build([f"V[{tree.name!a}]"], tree)
         if isinstance(tree, n.Operator):
             return self.operator(fb, context, tree)
         if isinstance(tree, n.Call):
@@ -316,7 +317,8 @@ class Compiler:
                 self.namespace["_list_sources"].setdefault(value, literal.list_source.items)
             return ascii(value)
         if type(value) is float:
-            return repr(value) if value == value and abs(value) != float("inf") else f"float({str(value)!r})"
+            finite = math.isfinite(value)
+            return repr(value) if finite else f"float({str(value)!r})"
         return ascii(value)
 
     def operator(self, fb: FunctionBuilder, context: Context, tree: n.Operator) -> Expr:
@@ -343,7 +345,7 @@ class Compiler:
         if form is not None and info is not None:
             expr = form(self, fb, context, tree, False)
             if expr is None:
-                return build([f"_didnt_output({ascii(tree.name)}, {ascii(caller)})"], tree)
+                return build([f"_didnt_output({tree.name!a}, {caller!a})"], tree)
         else:
             expr = self.call(fb, context, tree)
         if info is not None and info.outputs is True:
@@ -351,9 +353,19 @@ class Compiler:
         temporary = "_t"
         return build(
             [f"({temporary} if ({temporary} := ", expr, f") is not None else "
-             f"_didnt_output({ascii(tree.name)}, {ascii(caller)}))"],
+             f"_didnt_output({tree.name!a}, {caller!a}))"],
             tree,
         )
+
+    def raw_value(self, fb: FunctionBuilder, context: Context, tree: n.Token) -> Expr:
+        """The value of a list's last instruction, None allowed: `run [f]` outputs what f
+        outputs, if anything."""
+        if not isinstance(tree, n.Call):
+            return self.expression(fb, context, tree)
+        info = self.environment.primitive(tree.name)
+        if info is not None and info.outputs is True:
+            return self.value_of_call(fb, context, tree)
+        return self.call(fb, context, tree)
 
     def call(self, fb: FunctionBuilder, context: Context, tree: n.Call) -> Expr:
         info = self.environment.primitive(tree.name)
@@ -390,17 +402,17 @@ class Compiler:
 
 
 def _raise_fault(fault: n.Fault) -> str:
-    data = ", ".join(f"{key}={ascii(value)}" for key, value in fault.data)
-    hint = f", hint={ascii(fault.hint)}" if fault.hint else ""
+    data = ", ".join(f"{key}={value!a}" for key, value in fault.data)
+    hint = f", hint={fault.hint!a}" if fault.hint else ""
     separator = ", " if data else ""
-    return f"_fault({ascii(fault.kind)}{separator}{data}{hint})"
+    return f"_fault({fault.kind!a}{separator}{data}{hint})"
 
 
 def _binds_locals(body: Sequence[n.Token]) -> bool:
     """Whether a body may call `local` or `let`, so the procedure keeps a list of saved values."""
     return any(
-        isinstance(token, n.Word) and token.name in ("local", "let")
-        or isinstance(token, n.ListLiteral) and _binds_locals(token.items)
+        (isinstance(token, n.Word) and token.name in ("local", "let"))
+        or (isinstance(token, n.ListLiteral) and _binds_locals(token.items))
         for token in body
     )
 

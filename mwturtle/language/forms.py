@@ -27,7 +27,7 @@ def compile_output(compiler: Compiler, fb: FunctionBuilder, context: Context, ca
     elif context.kind == "list":
         fb.emit(build(["raise _OutputSignal(", value, ")"]), call)
     else:
-        fb.emit(f"_fault('output_outside', name={ascii(call.name)})", call)
+        fb.emit(f"_fault('output_outside', name={call.name!a})", call)
     return None
 
 
@@ -133,7 +133,7 @@ def compile_thing(compiler: Compiler, fb: FunctionBuilder, context: Context, cal
     (name,) = call.args
     if not _is_literal_word(name):
         return _fallback(compiler, fb, context, call)
-    return build([f"V[{ascii(str(name.value).lower())}]"], call)
+    return build([f"V[{str(name.value).lower()!a}]"], call)
 
 
 @special_form("local")
@@ -146,7 +146,7 @@ def compile_local(compiler: Compiler, fb: FunctionBuilder, context: Context, cal
         value = argument.value
         names.extend(str(v).lower() for v in (value if type(value) is tuple else (value,)))
     for name in names:
-        fb.emit(f"_local(V, _saved, {ascii(name)})", call)
+        fb.emit(f"_local(V, _saved, {name!a})", call)
     return None
 
 
@@ -166,8 +166,8 @@ def compile_let(compiler: Compiler, fb: FunctionBuilder, context: Context, call:
         temporary = fb.temporary("v")
         # The value is computed before the name is made local: `let [x :x + 1]` reads the old x.
         fb.emit(build([f"{temporary} = ", value]))
-        fb.emit(f"_local(V, _saved, {ascii(name)})", call)
-        fb.emit(f"V[{ascii(name)}] = {temporary}")
+        fb.emit(f"_local(V, _saved, {name!a})", call)
+        fb.emit(f"V[{name!a}] = {temporary}")
     return None
 
 

@@ -11,7 +11,8 @@ from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
 
-from lark import Lark, Token as LarkToken, Tree
+from lark import Lark, Tree
+from lark import Token as LarkToken
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from ..errors import LogoError
@@ -31,22 +32,42 @@ def read(text: str) -> list[n.Token]:
     try:
         tree = _PARSER.parse(text)
     except UnexpectedInput as error:
-        raise _bracket_error(error) from None
+        raise _bracket_error(error, text) from None
     tokens = _convert(tree.children, text)
     return _mark_unary_minus(tokens)
 
 
-def _bracket_error(error: UnexpectedInput) -> LogoError:
+def _bracket_error(error: UnexpectedInput, text: str) -> LogoError:
     line, column = getattr(error, "line", None), getattr(error, "column", None)
     if isinstance(error, UnexpectedEOF) or (
         isinstance(error, UnexpectedToken) and error.token.type == "$END"
     ):
+        line, column = _unclosed_bracket(text)
         return LogoError("missing_close_bracket", line=line, column=column)
     if isinstance(error, UnexpectedToken) and error.token.type == "RSQB":
         return LogoError("unexpected_close_bracket", line=line, column=column)
     if isinstance(error, UnexpectedCharacters):
         return LogoError("custom", text=f"can't read {error.char!r}", line=line, column=column)
     return LogoError("custom", text="can't read this line", line=line, column=column)
+
+
+def _unclosed_bracket(text: str) -> tuple[int, int]:
+    """Gives the line and column of the first `[` that is never closed."""
+    open_at: list[tuple[int, int]] = []
+    line, column, in_comment = 1, 0, False
+    for char in text:
+        column += 1
+        if char == "\n":
+            line, column, in_comment = line + 1, 0, False
+        elif in_comment:
+            continue
+        elif char == ";":
+            in_comment = True
+        elif char == "[":
+            open_at.append((line, column))
+        elif char == "]" and open_at:
+            open_at.pop()
+    return open_at[0] if open_at else (line, column)
 
 
 def _convert(children: list, text: str) -> list[n.Token]:

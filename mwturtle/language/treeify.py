@@ -36,7 +36,7 @@ class Arity:
 ArityLookup = Callable[[str], "Arity | None"]
 
 
-class _Fault(Exception):
+class _Fault(Exception):  # noqa: N818 - carries a Fault node, raised to unwind
     def __init__(self, node: n.Fault) -> None:
         self.node = node
 
@@ -95,6 +95,8 @@ class _Treeifier:
         token = self.peek()
         if isinstance(token, n.TalkTo):
             self.take()
+            if self.arity_of("talkto") is None:
+                raise _fault(token, "dont_know", name="talkto")
             return n.Call(
                 name="talkto",
                 args=(n.Literal(value=token.name, line=token.line, column=token.column),),
@@ -148,7 +150,8 @@ class _Treeifier:
             if token.op == "-":
                 operand = self.operand(caller="-")
                 return n.Operator(op="-", left=None, right=operand, **_at(token))
-            raise _fault(token, "not_enough_inputs", name=token.op)
+            name = caller if caller is not None else token.op
+            raise _fault(token, "not_enough_inputs", hint=self._variable_hint(name), name=name)
         if isinstance(token, n.Paren):
             return self.parenthesised(token)
         if isinstance(token, n.Word):
@@ -247,3 +250,29 @@ def _token_text(token: n.Token) -> str:
         if hasattr(token, attribute):
             return str(getattr(token, attribute))
     return "?"
+
+
+def describe(tree: n.Token) -> str:
+    """Gives a tree as a fully parenthesised line, for tests and debugging:
+    ``print sqrt 9 + 16`` is ``(print (sqrt (+ 9 16)))``."""
+    if isinstance(tree, n.Call):
+        return "(" + " ".join([tree.name, *(describe(arg) for arg in tree.args)]) + ")"
+    if isinstance(tree, n.Operator):
+        operands = [tree.right] if tree.left is None else [tree.left, tree.right]
+        return "(" + " ".join([tree.op, *(describe(op) for op in operands)]) + ")"
+    if isinstance(tree, n.VarRef):
+        return f":{tree.name}"
+    if isinstance(tree, n.Literal):
+        value = tree.value
+        if type(value) is tuple:
+            return "[" + " ".join(_describe_value(item) for item in value) + "]"
+        return f'"{value}' if type(value) is str else repr(value)
+    if isinstance(tree, n.Fault):
+        return f"<{tree.kind} {' '.join(v for _k, v in tree.data)}>".replace(" >", ">")
+    return type(tree).__name__
+
+
+def _describe_value(value: object) -> str:
+    if type(value) is tuple:
+        return "[" + " ".join(_describe_value(item) for item in value) + "]"
+    return str(value)

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Union
+from typing import TypeAlias
 
-Value = Union[str, int, float, tuple]
+Value: TypeAlias = str | int | float | tuple
 
 TRUE = "true"
 FALSE = "false"
@@ -91,7 +91,7 @@ def equal(a: Value, b: Value) -> bool:
     if kind_a is tuple or kind_b is tuple:
         if kind_a is not kind_b or len(a) != len(b):
             return False
-        return all(equal(x, y) for x, y in zip(a, b))
+        return all(equal(x, y) for x, y in zip(a, b, strict=True))
     return format_value(a).lower() == format_value(b).lower()
 
 

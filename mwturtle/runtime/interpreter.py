@@ -279,7 +279,7 @@ class Interpreter(Environment):
         except OverflowError as error:
             overflow = LogoError("custom", text="number too big")
             raise locate(overflow, error.__traceback__) from None
-        except Exception as error:  # noqa: BLE001 - a bug of ours must not look like a crash
+        except Exception as error:
             internal = LogoError("custom", text=f"internal error: {type(error).__name__}: {error}")
             internal.kind = "internal"
             raise locate(internal, error.__traceback__) from None

@@ -60,7 +60,8 @@ def primitive(
 
 def all_primitives() -> dict[str, Primitive]:
     """Gives the whole table, every family loaded."""
-    from . import control, lists, logic, math, output, variables  # noqa: F401 - they register
+    # Imported here, not at the top: the family modules import this one for `primitive`.
+    from . import control, lists, logic, math, output, variables  # noqa: F401, PLC0415
 
     return PRIMITIVES
 

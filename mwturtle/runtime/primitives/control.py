@@ -6,6 +6,7 @@ run when a list is only known at run time: they compile it then (cached by value
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from ...errors import LogoError
@@ -25,7 +26,7 @@ def _body(name: str, value: Value) -> tuple:
 def repeat_count(value: Value) -> int:
     """Gives how many times `repeat` runs: the input rounded down, at least 0."""
     count = number("repeat", value)
-    if count != count or count in (float("inf"), float("-inf")):
+    if not math.isfinite(count):
         raise doesnt_like("repeat", value)
     return max(int(count), 0)
 

@@ -145,7 +145,7 @@ def member(thing: Value, within: Value) -> str:
 @primitive("empty?", "emptyp", arity=(1, 1, 1))
 def empty(thing: Value) -> str:
     """empty? thing: true for the empty list [] and the empty word."""
-    return logo_bool(thing == () or thing == "")
+    return logo_bool(thing in ((), ""))
 
 
 @primitive("word?", "wordp", arity=(1, 1, 1))

@@ -104,7 +104,8 @@ def op_neg(a: Any) -> Any:
 
 
 def _compare(op: str, a: Any, b: Any) -> tuple[int | float, int | float]:
-    if (a.__class__ is int or a.__class__ is float) and (b.__class__ is int or b.__class__ is float):
+    a_is_number = a.__class__ is int or a.__class__ is float
+    if a_is_number and (b.__class__ is int or b.__class__ is float):
         return a, b
     return number(op, a), number(op, b)
 
@@ -268,7 +269,7 @@ def round_(a: Value) -> int:
     value = number("round", a)
     if isinstance(value, float) and not math.isfinite(value):
         raise doesnt_like("round", a)
-    return _fit(int(math.floor(abs(value) + 0.5)) * (1 if value >= 0 else -1))
+    return _fit(math.floor(abs(value) + 0.5) * (1 if value >= 0 else -1))
 
 
 @primitive("sqrt", arity=(1, 1, 1))

@@ -1,0 +1,554 @@
+"""The recording: what happened on a page, tick by tick — the one source every view draws from.
+
+Three append-only tables (numpy columns, see `docs/recording.md` for the schema):
+
+* **frames**: at the end of a tick, the page pose, visibility, size and colour of every live
+  turtle. A frame equal to the previous one is not stored again, so a still page costs nothing;
+  the state at tick t is the latest frame at or before t.
+* **segments**: trail segments in page coordinates, each with the tick it was drawn in, the
+  tick its start point was reached (for the observer transform), the turtle, colour, width.
+* **events**: new turtle, removed turtle, clean, observer change; each remembers how many
+  segments were drawn before it, so a clean erases exactly what came before it in its tick.
+
+Ticks never go backwards. Memory is bounded by `max_segments` and `max_frame_rows`: past
+either, the oldest ticks are forgotten as a whole and the `horizon` moves forward.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .columns import Columns
+from .recording_schema import (
+    EVENT_COLUMNS,
+    EVENT_KINDS,
+    FRAME_COLUMNS,
+    PAGE,
+    ROW_COLUMNS,
+    SCHEMA_VERSION,
+    SEGMENT_COLUMNS,
+    Chunk,
+    Events,
+    Frame,
+    Segments,
+    decode,
+    encode,
+)
+from .world.frames import Pose
+
+__all__ = ["SCHEMA_VERSION", "Events", "Frame", "Recording", "Segments"]
+
+DEFAULT_MAX_SEGMENTS = 2**21  # 2 097 152 segments, 36 bytes each: about 75 MB
+DEFAULT_MAX_FRAME_ROWS = 2**21  # turtle-ticks, 25 bytes each: about 52 MB
+LARGEST_TICK = 2**31 - 1  # ticks are int32 on the wire
+
+
+class Recording:
+    """The append-only record of a page: frames, trail segments and events, per tick."""
+
+    def __init__(
+        self,
+        *,
+        page_width: float = 640.0,
+        page_height: float = 480.0,
+        max_segments: int = DEFAULT_MAX_SEGMENTS,
+        max_frame_rows: int = DEFAULT_MAX_FRAME_ROWS,
+    ) -> None:
+        if max_segments < 4 or max_frame_rows < 4:
+            raise ValueError("max_segments and max_frame_rows must be at least 4")
+        self.page_width = float(page_width)
+        self.page_height = float(page_height)
+        self.max_segments = max_segments
+        self.max_frame_rows = max_frame_rows
+        self._names: list[str] = []
+        self._segments = Columns(SEGMENT_COLUMNS)
+        self._frames = Columns(FRAME_COLUMNS)
+        self._rows = Columns(ROW_COLUMNS)
+        self._events = Columns(EVENT_COLUMNS)
+        self._last_tick = 0
+        self._horizon = 0
+        self._dropped_segments = 0
+        self._dropped_rows = 0
+        # Each turtle's position in the latest frame (NaN when absent): where a move that
+        # starts this tick starts from.
+        self._latest_x = np.empty(0, np.float32)
+        self._latest_y = np.empty(0, np.float32)
+
+    def __repr__(self) -> str:
+        return (
+            f"Recording(turtles={len(self._names)}, ticks={self._horizon}..{self._last_tick}, "
+            f"frames={self._frames.length}, segments={self._segments.length}, "
+            f"events={self._events.length})"
+        )
+
+    # --- what it holds ----------------------------------------------------------------
+
+    @property
+    def last_tick(self) -> int:
+        """Give the latest tick anything was recorded at (0 for a new recording)."""
+        return self._last_tick
+
+    @property
+    def horizon(self) -> int:
+        """Give the earliest tick still described: everything before it was forgotten."""
+        return self._horizon
+
+    @property
+    def turtle_names(self) -> tuple[str, ...]:
+        """Give the name of every turtle ever added, by index."""
+        return tuple(self._names)
+
+    @property
+    def segment_count(self) -> int:
+        """Give how many trail segments are held (not counting forgotten ones)."""
+        return self._segments.length
+
+    @property
+    def dropped_segments(self) -> int:
+        """Give how many trail segments the memory bound has forgotten so far."""
+        return self._dropped_segments
+
+    @property
+    def frame_count(self) -> int:
+        """Give how many distinct frames are held."""
+        return self._frames.length
+
+    @property
+    def nbytes(self) -> int:
+        """Give the memory held by the tables, spare capacity included."""
+        tables = (self._segments, self._frames, self._rows, self._events)
+        return sum(table.nbytes for table in tables)
+
+    def index_of(self, name: str) -> int:
+        """Give the index of the newest turtle called `name` (case-insensitive)."""
+        wanted = name.casefold()
+        for index in range(len(self._names) - 1, -1, -1):
+            if self._names[index].casefold() == wanted:
+                return index
+        raise ValueError(f"no turtle called {name!r}")
+
+    # --- appending --------------------------------------------------------------------
+
+    def _checked_tick(self, tick: int | None) -> int:
+        tick = self._last_tick if tick is None else int(tick)
+        if tick < self._last_tick:
+            raise ValueError(f"tick {tick} is before the last recorded tick {self._last_tick}")
+        if tick > LARGEST_TICK:
+            raise ValueError(f"tick {tick} does not fit in 32 bits")
+        return tick
+
+    def _checked_turtles(self, turtles: NDArray) -> None:
+        if turtles.size and (turtles.min() < 0 or turtles.max() >= len(self._names)):
+            raise ValueError(f"unknown turtle index in {turtles.tolist()}")
+
+    def add_turtle(self, name: str, tick: int | None = None) -> int:
+        """Give the index of a new turtle, recording a "new" event (default: at the last tick)."""
+        tick = self._checked_tick(tick)
+        index = self._add_name(name)
+        self.add_event(tick, "new", turtle=index)
+        return index
+
+    def _add_name(self, name: str) -> int:
+        self._names.append(str(name))
+        self._latest_x = np.append(self._latest_x, np.float32(np.nan))
+        self._latest_y = np.append(self._latest_y, np.float32(np.nan))
+        return len(self._names) - 1
+
+    def remove_turtle(self, index: int, tick: int | None = None) -> None:
+        """Record that a turtle went away (its index is never reused)."""
+        self.add_event(tick, "remove", turtle=index)
+
+    def add_event(self, tick: int | None, kind: str, turtle: int = -1, value: float = 0.0) -> None:
+        """Record an event: "new", "remove", "clean" or "observer" (value: turtle or -1)."""
+        tick = self._checked_tick(tick)
+        if kind not in EVENT_KINDS:
+            raise ValueError(f"unknown event kind {kind!r}")
+        if not -1 <= turtle < len(self._names):
+            raise ValueError(f"unknown turtle index {turtle}")
+        if kind == "observer" and value not in range(-1, len(self._names)):
+            raise ValueError(f"the observer must be a turtle index or -1, not {value!r}")
+        self._last_tick = tick
+        mark = self._dropped_segments + self._segments.length
+        self._events.append(
+            {
+                "tick": tick,
+                "kind": EVENT_KINDS[kind],
+                "turtle": turtle,
+                "mark": mark,
+                "value": value,
+            }
+        )
+
+    def add_segment(  # noqa: PLR0917 - the columns of a segment, in schema order
+        self,
+        tick: int | None,
+        turtle: int,
+        x0: float,
+        y0: float,
+        x1: float,
+        y1: float,
+        color: float,
+        width: float,
+        start_tick: int | None = None,
+    ) -> None:
+        """Record one trail segment, in page coordinates (color: a colour number; width: px).
+
+        `start_tick` defaults to the tick before when the segment starts where the latest
+        frame left the turtle (a move that began at the start of this tick), else to `tick`.
+        """
+        tick = self._checked_tick(tick)
+        if not 0 <= turtle < len(self._names):
+            raise ValueError(f"unknown turtle index {turtle}")
+        if not all(map(math.isfinite, (x0, y0, x1, y1, color, width))):
+            raise ValueError(f"segment with a non-finite value: {(x0, y0, x1, y1, color, width)}")
+        if start_tick is None:
+            start_tick = tick
+            if (
+                np.float32(x0) == self._latest_x[turtle]
+                and np.float32(y0) == self._latest_y[turtle]
+                and self._frame_tick(-1) < tick
+            ):
+                start_tick = tick - 1
+        self._last_tick = tick
+        self._segments.append(
+            {
+                "tick": tick,
+                "start_tick": start_tick,
+                "turtle": turtle,
+                "x0": x0,
+                "y0": y0,
+                "x1": x1,
+                "y1": y1,
+                "color": color,
+                "width": width,
+            }
+        )
+        if self._segments.length > self.max_segments:
+            self._enforce_segment_bound()
+
+    def add_segments(  # noqa: PLR0917 - the columns of a segment, in schema order
+        self,
+        tick: int | None,
+        turtle: ArrayLike,
+        x0: ArrayLike,
+        y0: ArrayLike,
+        x1: ArrayLike,
+        y1: ArrayLike,
+        color: ArrayLike,
+        width: ArrayLike,
+        start_tick: ArrayLike | None = None,
+    ) -> None:
+        """Record many segments drawn in one tick; each input is an array or a scalar
+        (broadcast). `start_tick` defaults per segment as in `add_segment`."""
+        tick = self._checked_tick(tick)
+        columns = dict(
+            zip(
+                ("turtle", "x0", "y0", "x1", "y1", "color", "width"),
+                np.broadcast_arrays(
+                    *(
+                        np.atleast_1d(np.asarray(value))
+                        for value in (turtle, x0, y0, x1, y1, color, width)
+                    )
+                ),
+                strict=True,
+            )
+        )
+        count = len(columns["x0"])
+        turtles = columns["turtle"].astype(np.int64)
+        self._checked_turtles(turtles)
+        values = np.stack([columns[name] for name in ("x0", "y0", "x1", "y1", "color", "width")])
+        if not np.all(np.isfinite(values.astype(np.float64))):
+            raise ValueError("segments with non-finite values")
+        if start_tick is None:
+            continues = (
+                (columns["x0"].astype(np.float32) == self._latest_x[turtles])
+                & (columns["y0"].astype(np.float32) == self._latest_y[turtles])
+                & (self._frame_tick(-1) < tick)
+            )
+            start_tick = np.where(continues, tick - 1, tick)
+        self._last_tick = tick
+        self._segments.extend(count, {**columns, "tick": tick, "start_tick": start_tick})
+        if self._segments.length > self.max_segments:
+            self._enforce_segment_bound()
+
+    def add_frame(  # noqa: PLR0917 - the columns of a frame row, in schema order
+        self,
+        tick: int | None,
+        turtles: ArrayLike,
+        x: ArrayLike,
+        y: ArrayLike,
+        heading: ArrayLike,
+        visible: ArrayLike,
+        size: ArrayLike,
+        color: ArrayLike,
+    ) -> bool:
+        """Record the state of every live turtle at the end of a tick (equal-length inputs).
+
+        Gives whether the frame was stored: one equal to the previous frame is not.
+        """
+        tick = self._checked_tick(tick)
+        headings = np.mod(np.asarray(heading, dtype=np.float64), 360.0).astype(np.float32)
+        row = {
+            "turtle": np.asarray(turtles, dtype=np.int32).reshape(-1),
+            "x": np.asarray(x, dtype=np.float32).reshape(-1),
+            "y": np.asarray(y, dtype=np.float32).reshape(-1),
+            # Rounding to float32 can turn 359.99999 into 360: fold it back to 0.
+            "heading": np.where(headings >= 360.0, 0.0, headings).astype(np.float32).reshape(-1),
+            "size": np.asarray(size, dtype=np.float32).reshape(-1),
+            "color": np.asarray(color, dtype=np.float32).reshape(-1),
+            "visible": np.asarray(visible, dtype=bool).astype(np.uint8).reshape(-1),
+        }
+        count = len(row["turtle"])
+        if any(len(column) != count for column in row.values()):
+            raise ValueError("add_frame needs inputs of equal length")
+        self._checked_turtles(row["turtle"])
+        if len(np.unique(row["turtle"])) != count:
+            raise ValueError("a turtle appears twice in one frame")
+        floats = np.stack([row[name] for name in ("x", "y", "heading", "size", "color")])
+        if not np.all(np.isfinite(floats)):
+            raise ValueError("frame with non-finite values")
+        self._last_tick = tick
+        if self._same_as_latest_frame(row):
+            return False
+        start = self._dropped_rows + self._rows.length
+        self._frames.append({"tick": tick, "start": start})
+        self._rows.extend(count, row)
+        self._remember_latest_frame(row["turtle"], row["x"], row["y"])
+        if self._rows.length > self.max_frame_rows:
+            self._enforce_row_bound()
+        return True
+
+    def _remember_latest_frame(
+        self, turtles: NDArray, x: NDArray, y: NDArray, first_row: int = 0
+    ) -> None:
+        self._latest_x[:] = np.nan
+        self._latest_y[:] = np.nan
+        self._latest_x[turtles[first_row:]] = x[first_row:]
+        self._latest_y[turtles[first_row:]] = y[first_row:]
+
+    def _same_as_latest_frame(self, row: dict[str, NDArray]) -> bool:
+        if self._frames.length == 0:
+            return False
+        start, stop = self._row_range(self._frames.length - 1)
+        return stop - start == len(row["turtle"]) and all(
+            np.array_equal(self._rows.column(name, start, stop), values)
+            for name, values in row.items()
+        )
+
+    # --- the memory bound -------------------------------------------------------------
+
+    def _enforce_segment_bound(self) -> None:
+        # Forget down to 3/4 of the bound, so the copying is amortised over many appends.
+        ticks = self._segments.column("tick")
+        excess = len(ticks) - (self.max_segments * 3) // 4
+        horizon = int(ticks[excess - 1]) + 1
+        if np.searchsorted(ticks, horizon, "left") < len(ticks):
+            self._forget_before(horizon)
+            return
+        # One tick drew more than the whole budget: keep only its newest segments.
+        self._forget_before(int(ticks[-1]))
+        excess = self._segments.length - (self.max_segments * 3) // 4
+        self._segments.drop_front(excess)
+        self._dropped_segments += excess
+
+    def _enforce_row_bound(self) -> None:
+        starts = self._frames.column("start") - self._dropped_rows
+        excess = self._rows.length - (self.max_frame_rows * 3) // 4
+        frame = int(np.searchsorted(starts, excess - 1, "right")) - 1
+        # The next frame becomes the oldest one kept (the latest is always kept).
+        frame = min(frame + 1, self._frames.length - 1)
+        self._forget_before(self._frame_tick(frame))
+
+    def _forget_before(self, horizon: int) -> None:
+        """Forget the segments and frames of ticks before `horizon`, keeping the frame in
+        force at the horizon."""
+        if horizon <= self._horizon:
+            return
+        gone = int(np.searchsorted(self._segments.column("tick"), horizon, "left"))
+        self._segments.drop_front(gone)
+        self._dropped_segments += gone
+        in_force = self._frame_index(horizon)
+        if in_force > 0:
+            rows_gone = self._frames.value("start", in_force) - self._dropped_rows
+            self._frames.drop_front(in_force)
+            self._rows.drop_front(rows_gone)
+            self._dropped_rows += rows_gone
+        self._horizon = horizon
+
+    # --- queries ----------------------------------------------------------------------
+
+    def _frame_tick(self, frame: int) -> int:
+        return int(self._frames.value("tick", frame)) if self._frames.length else -1
+
+    def _frame_index(self, tick: int) -> int:
+        """Give the index of the frame in force at `tick` (the latest at or before), or -1."""
+        return int(np.searchsorted(self._frames.column("tick"), tick, "right")) - 1
+
+    def _row_range(self, frame: int) -> tuple[int, int]:
+        start = self._frames.value("start", frame) - self._dropped_rows
+        if frame + 1 < self._frames.length:
+            stop = self._frames.value("start", frame + 1) - self._dropped_rows
+        else:
+            stop = self._rows.length
+        return int(start), int(stop)
+
+    def frame_at(self, tick: int | None = None) -> Frame:
+        """Give the state of the live turtles at `tick` (default: the last tick)."""
+        tick = self._last_tick if tick is None else tick
+        frame = self._frame_index(tick)
+        start, stop = self._row_range(frame) if frame >= 0 else (0, 0)
+        column = self._rows.column
+        return Frame(
+            tick=self._frame_tick(frame) if frame >= 0 else -1,
+            turtle=column("turtle", start, stop),
+            x=column("x", start, stop),
+            y=column("y", start, stop),
+            heading=column("heading", start, stop),
+            visible=column("visible", start, stop).view(np.bool_),
+            size=column("size", start, stop),
+            color=column("color", start, stop),
+        )
+
+    def _segment_slice(self, start: int, stop: int) -> Segments:
+        return Segments(
+            **{name: self._segments.column(name, start, stop) for name in SEGMENT_COLUMNS}
+        )
+
+    def segments(self, tick_from: int = 0, tick_to: int | None = None) -> Segments:
+        """Give every held segment drawn in ticks [tick_from, tick_to], cleaned or not."""
+        ticks = self._segments.column("tick")
+        start = int(np.searchsorted(ticks, tick_from, "left"))
+        stop = int(np.searchsorted(ticks, self._last_tick if tick_to is None else tick_to, "right"))
+        return self._segment_slice(start, max(start, stop))
+
+    def visible_segments(self, tick: int | None = None) -> Segments:
+        """Give the trail on the page at `tick`: the segments drawn up to it, after its last
+        clean."""
+        tick = self._last_tick if tick is None else tick
+        stop = int(np.searchsorted(self._segments.column("tick"), tick, "right"))
+        clean = self._last_event(EVENT_KINDS["clean"], tick)
+        start = 0
+        if clean is not None:
+            start = max(int(self._events.value("mark", clean)) - self._dropped_segments, 0)
+        return self._segment_slice(min(start, stop), stop)
+
+    def events(self, tick_from: int = 0, tick_to: int | None = None) -> Events:
+        """Give the events of ticks [tick_from, tick_to]; `mark` counts held segments."""
+        ticks = self._events.column("tick")
+        start = int(np.searchsorted(ticks, tick_from, "left"))
+        stop = int(np.searchsorted(ticks, self._last_tick if tick_to is None else tick_to, "right"))
+        stop = max(start, stop)
+        column = self._events.column
+        marks = np.maximum(column("mark", start, stop) - self._dropped_segments, 0)
+        return Events(
+            tick=column("tick", start, stop),
+            kind=column("kind", start, stop),
+            turtle=column("turtle", start, stop),
+            mark=marks,
+            value=column("value", start, stop),
+        )
+
+    def _last_event(self, kind: int, tick: int) -> int | None:
+        stop = int(np.searchsorted(self._events.column("tick"), tick, "right"))
+        matches = np.flatnonzero(self._events.column("kind", 0, stop) == kind)
+        return int(matches[-1]) if len(matches) else None
+
+    def observer_at(self, tick: int | None = None) -> int | None:
+        """Give the recorded observer at `tick`: a turtle index, or None for the page frame."""
+        event = self._last_event(EVENT_KINDS["observer"], self._last_tick if tick is None else tick)
+        if event is None:
+            return None
+        observer = int(self._events.value("value", event))
+        return None if observer == PAGE else observer
+
+    def page_pose_of(self, turtle: int, tick: int | None = None) -> Pose | None:
+        """Give a turtle's page pose at `tick`, or None if it was not alive then."""
+        frame = self.frame_at(tick)
+        rows = np.flatnonzero(frame.turtle == turtle)
+        if not len(rows):
+            return None
+        row = rows[0]
+        return Pose(float(frame.x[row]), float(frame.y[row]), float(frame.heading[row]))
+
+    def pose_track(
+        self, turtle: int, ticks: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] | None:
+        """Give a turtle's page pose (x, y, heading arrays) at each of `ticks`.
+
+        Before the turtle's first held frame its first pose is used, after it is gone its last:
+        an observer "stands still" where it has no pose. None if no frame holds the turtle.
+        """
+        rows = np.flatnonzero(self._rows.column("turtle") == turtle)
+        if not len(rows):
+            return None
+        starts = self._frames.column("start") - self._dropped_rows
+        frame_of_row = np.searchsorted(starts, rows, "right") - 1
+        in_force = np.searchsorted(self._frames.column("tick"), ticks, "right") - 1
+        # The latest frame holding the turtle, at or before the frame in force.
+        choice = np.clip(np.searchsorted(frame_of_row, in_force, "right") - 1, 0, len(rows) - 1)
+        picked = rows[choice]
+        return tuple(  # type: ignore[return-value]
+            self._rows.column(name)[picked].astype(np.float64) for name in ("x", "y", "heading")
+        )
+
+    # --- bytes ------------------------------------------------------------------------
+
+    def to_bytes(self, tick_from: int = 0, tick_to: int | None = None) -> bytes:
+        """Give the records of ticks [tick_from, tick_to] as one little-endian chunk.
+
+        The layout is in docs/recording.md; `Recording.from_bytes` reads it back.
+        """
+        tick_to = self._last_tick if tick_to is None else min(tick_to, self._last_tick)
+        frame_ticks = self._frames.column("tick")
+        first = int(np.searchsorted(frame_ticks, tick_from, "left"))
+        last = max(first, int(np.searchsorted(frame_ticks, tick_to, "right")))
+        first_row = self._row_range(first)[0] if first < last else 0
+        stop_row = self._row_range(last - 1)[1] if first < last else 0
+        segments = self.segments(tick_from, tick_to)
+        first_segment = int(np.searchsorted(self._segments.column("tick"), tick_from, "left"))
+        events = self.events(tick_from, tick_to)
+        starts = self._frames.column("start", first, last) - self._dropped_rows - first_row
+        chunk = Chunk(
+            tick_from=tick_from,
+            tick_to=tick_to,
+            horizon=max(self._horizon, tick_from),
+            page_width=self.page_width,
+            page_height=self.page_height,
+            names=list(self._names),
+            frames={"tick": frame_ticks[first:last], "start": starts},
+            rows={name: self._rows.column(name, first_row, stop_row) for name in ROW_COLUMNS},
+            segments={name: getattr(segments, name) for name in SEGMENT_COLUMNS},
+            events={
+                **{name: getattr(events, name) for name in EVENT_COLUMNS},
+                "mark": np.clip(events.mark - first_segment, 0, len(segments)),
+            },
+        )
+        return encode(chunk)
+
+    @classmethod
+    def from_bytes(cls, data: bytes, **options: int) -> Recording:
+        """Give a recording holding one chunk made by `to_bytes` (options as for `Recording`).
+
+        Raises ValueError for data that is not a chunk of this schema version.
+        """
+        chunk = decode(data)
+        options.setdefault("max_segments", max(DEFAULT_MAX_SEGMENTS, chunk.count("segments")))
+        options.setdefault("max_frame_rows", max(DEFAULT_MAX_FRAME_ROWS, chunk.count("rows")))
+        recording = cls(page_width=chunk.page_width, page_height=chunk.page_height, **options)
+        for name in chunk.names:
+            recording._add_name(name)
+        for table in ("frames", "rows", "segments", "events"):
+            getattr(recording, f"_{table}").extend(chunk.count(table), chunk.table(table))
+        if chunk.count("frames"):
+            recording._remember_latest_frame(
+                chunk.rows["turtle"],
+                chunk.rows["x"],
+                chunk.rows["y"],
+                int(chunk.frames["start"][-1]),
+            )
+        recording._last_tick = chunk.tick_to
+        recording._horizon = chunk.horizon
+        return recording
