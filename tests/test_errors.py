@@ -63,8 +63,7 @@ def test_a_procedure_that_does_not_output() -> None:
 
 
 def test_the_paper_typo_in_e9_suggests_the_colon() -> None:
-    project = Project()
-    project.run("to distance :who\noutput 1\nend")
+    project = Project()  # distance is a primitive (distance "name) and a let name here
     project.run("to g\nlet [distance 2]\noutput (1 / (distance * distance))\nend")
     with pytest.raises(LogoError) as caught:
         project.run("print g")

@@ -78,6 +78,10 @@ class Environment:
     def primitive(self, name: str) -> PrimitiveInfo | None:
         raise NotImplementedError
 
+    def may_wait(self, name: str) -> bool:
+        """Whether a user procedure can reach `wait`: it then has a generator version."""
+        return False
+
 
 def python_name(prefix: str, name: str) -> str:
     """Gives the identifier of a procedure in the namespace (`v-sum` → ``U_v_2d_sum``)."""
@@ -167,6 +171,8 @@ class Context:
 
     kind: str  # "procedure" | "toplevel" | "list"
     procedure: str | None = None
+    # A process body that may `wait` is a generator: `wait` yields the ticks to sleep.
+    generator: bool = False
     local_names: frozenset[str] = frozenset()
     loop_counters: list[str] = field(default_factory=list)
 
@@ -196,21 +202,38 @@ class Compiler:
     # entry points
 
     def compile_procedure(
-        self, name: str, inputs: Sequence[str], body: Sequence[n.Token]
+        self,
+        name: str,
+        inputs: Sequence[str],
+        body: Sequence[n.Token],
+        *,
+        generator: bool = False,
     ) -> Callable:
-        """Gives the Python function of a procedure (inputs bound dynamically)."""
+        """Gives the Python function of a procedure (inputs bound dynamically); with
+        `generator`, the version that processes run, which can suspend at `wait`."""
         local_names = frozenset(inputs) | _let_names(body)
-        context = Context("procedure", procedure=name, local_names=local_names)
+        context = Context(
+            "procedure", procedure=name, local_names=local_names, generator=generator
+        )
         trees = treeify(body, self.environment.arity_of, local_names)
         arguments = [f"a{i}" for i in range(len(inputs))]
-        function_name = python_name("U_", name)
+        function_name = python_name("G_" if generator else "U_", name)
         fb = FunctionBuilder(f"def {function_name}({', '.join(arguments)}):")
         fb.emit("V = _V")
         uses_locals = _binds_locals(body)
-        fb.emit("_saved = []" if uses_locals else "_saved = None")
+        if generator:
+            # A suspended process must take its bindings with it: they live on the process's
+            # own list, which the scheduler swaps out and back in around each suspension.
+            fb.emit("_saved = _RT.bindings")
+            fb.emit("_mark = len(_saved)")
+        else:
+            fb.emit("_saved = []" if uses_locals else "_saved = None")
         for index, variable in enumerate(inputs):
             fb.emit(f"if a{index} is None: _no_input({name!a}, {variable!a})")
-            fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
+            if generator:
+                fb.emit(f"_saved.append(({variable!a}, V.get({variable!a}, _UNBOUND)))")
+            else:
+                fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
             fb.emit(f"V[{variable!a}] = a{index}")
         fb.emit("try:")
         fb.depth += 1
@@ -223,26 +246,35 @@ class Compiler:
         fb.emit("    return None")
         fb.emit("finally:")
         fb.depth += 1
-        if uses_locals:
-            fb.emit("_restore(V, _saved)")
-        # Restored last-bound first, so a name given twice ends with its outer value.
-        for index, variable in reversed(list(enumerate(inputs))):
-            fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
-            fb.emit(f"else: V[{variable!a}] = s{index}")
-        if not inputs and not uses_locals:
-            fb.emit("pass")
+        if generator:
+            fb.emit("_restore(V, _saved, _mark)")
+        else:
+            if uses_locals:
+                fb.emit("_restore(V, _saved)")
+            # Restored last-bound first, so a name given twice ends with its outer value.
+            for index, variable in reversed(list(enumerate(inputs))):
+                fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
+                fb.emit(f"else: V[{variable!a}] = s{index}")
+            if not inputs and not uses_locals:
+                fb.emit("pass")
         fb.depth -= 1
         return fb.finish(self.namespace, name, function_name)
 
-    def compile_list(self, tokens: Sequence[n.Token], *, toplevel: bool = False) -> Callable:
+    def compile_list(
+        self, tokens: Sequence[n.Token], *, toplevel: bool = False, generator: bool = False
+    ) -> Callable:
         """Gives a function of no inputs running the instructions; it gives back the value of
-        the last instruction when that is an expression (so `run` can output it)."""
-        context = Context("toplevel" if toplevel else "list")
+        the last instruction when that is an expression (so `run` can output it). With
+        `generator`, a generator function for a process body that may `wait`."""
+        context = Context("toplevel" if toplevel else "list", generator=generator)
         trees = treeify(tokens, self.environment.arity_of)
         function_name = "logo_list"
         fb = FunctionBuilder(f"def {function_name}():")
         fb.emit("V = _V")
-        fb.emit("_saved = _RT.toplevel_saved")
+        fb.emit("_saved = _RT.bindings" if generator else "_saved = _RT.toplevel_saved")
+        if generator:
+            # A body that turns out not to yield must still be a generator.
+            fb.emit("if False: yield")
         if trees and not toplevel and self._is_expression(trees[-1]):
             self.statements(fb, context, trees[:-1])
             fb.emit(build(["return ", self.raw_value(fb, context, trees[-1])]))
@@ -369,13 +401,18 @@ class Compiler:
 
     def call(self, fb: FunctionBuilder, context: Context, tree: n.Call) -> Expr:
         info = self.environment.primitive(tree.name)
-        prefix = "P_" if info is not None else "U_"
-        parts: list[str | Expr] = [python_name(prefix, tree.name), "("]
+        suspends = info is None and context.generator and self.environment.may_wait(tree.name)
+        prefix = "P_" if info is not None else ("G_" if suspends else "U_")
+        parts: list[str | Expr] = [
+            "(yield from " if suspends else "",
+            python_name(prefix, tree.name),
+            "(",
+        ]
         for index, argument in enumerate(tree.args):
             if index:
                 parts.append(", ")
             parts.append(self.expression(fb, context, argument, tree.name))
-        parts.append(")")
+        parts.append("))" if suspends else ")")
         return build(parts, tree)
 
     def block(self, fb: FunctionBuilder, context: Context, literal: n.Token) -> bool:

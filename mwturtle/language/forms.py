@@ -197,6 +197,16 @@ def compile_run(compiler: Compiler, fb: FunctionBuilder, context: Context, call:
     return None
 
 
+@special_form("wait")
+def compile_wait(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
+                 statement: bool) -> Expr | None:
+    if not statement or not context.generator:
+        return _fallback(compiler, fb, context, call)
+    duration = compiler.expression(fb, context, call.args[0], "wait")
+    fb.emit(build(["yield _wait_ticks(", duration, ")"]), call)
+    return None
+
+
 @special_form("ignore")
 def compile_ignore(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
                    statement: bool) -> Expr | None:

@@ -35,6 +35,8 @@ from .primitives import Primitive, all_primitives
 from .primitives.control import repeat_count
 from .primitives.logic import truth
 from .primitives.math import OPERATOR_FUNCTIONS
+from .scheduler import wait_ticks
+from .variables import UNBOUND, Variables, make_local, restore
 
 # Logo recursion runs on Python frames; 10 000 nested Logo calls must work.
 RECURSION_LIMIT = 40_000
@@ -42,21 +44,9 @@ RECURSION_LIMIT = 40_000
 # C stack, so their nesting gets a tighter limit of its own.
 NESTED_RUN_LIMIT = 2_000
 
-_UNBOUND = object()
-
-
-class Variables(dict):
-    """Every variable's current value (shallow binding); a missing one is a Logo error."""
-
-    __slots__ = ()
-
-    def __missing__(self, name: str) -> Value:
-        raise LogoError("no_value", name=name)
-
-
 @dataclass
 class Procedure:
-    """A user procedure: its definition and, once it has run, its compiled function."""
+    """A user procedure as defined; its code is compiled when it first runs."""
 
     definition: Definition
 
@@ -64,19 +54,6 @@ class Procedure:
     def arity(self) -> Arity:
         count = len(self.definition.inputs)
         return Arity(count, count, count)
-
-
-def _restore(variables: Variables, saved: list[tuple[str, Any]]) -> None:
-    for name, value in reversed(saved):
-        if value is _UNBOUND:
-            variables.pop(name, None)
-        else:
-            variables[name] = value
-    saved.clear()
-
-
-def _local(variables: Variables, saved: list[tuple[str, Any]], name: str) -> None:
-    saved.append((name, variables.pop(name, _UNBOUND)))
 
 
 def _dont_say(value: Value) -> None:
@@ -98,14 +75,20 @@ def _fault(kind: str, hint: str | None = None, **data: str) -> None:
 class Interpreter(Environment):
     """Runs Logo source: keeps procedures and variables between runs."""
 
-    def __init__(self, seed: int = 0) -> None:
-        self.primitives: dict[str, Primitive] = all_primitives()
+    def __init__(self, seed: int = 0, extra_primitives: dict[str, Primitive] | None = None) -> None:
+        self.primitives: dict[str, Primitive] = {**all_primitives(), **(extra_primitives or {})}
         self.procedures: dict[str, Procedure] = {}
         self.variables = Variables()
         self.random = random.Random(seed)
         self.repcount = -1
         self.last_error: LogoError | None = None
         self.toplevel_saved: list[tuple[str, Any]] = []
+        # Bindings made by generator-mode code: the running process's own list.
+        self.main_bindings: list[tuple[str, Any]] = []
+        self.bindings = self.main_bindings
+        self.in_process = False
+        # The world (pages, turtles, clock) when there is one: see `world.World`.
+        self.world: Any = None
         self.on_output: Callable[[str], None] | None = None
         self._output: list[str] = []
         self._run_depth = 0
@@ -134,15 +117,16 @@ class Interpreter(Environment):
             "__builtins__": {"range": range, "float": float},
             "_V": self.variables,
             "_RT": self,
-            "_UNBOUND": _UNBOUND,
-            "_restore": _restore,
-            "_local": _local,
+            "_UNBOUND": UNBOUND,
+            "_restore": restore,
+            "_local": make_local,
             "_dont_say": _dont_say,
             "_didnt_output": _didnt_output,
             "_no_input": _no_input,
             "_fault": _fault,
             "_truth": truth,
             "_repeat_count": repeat_count,
+            "_wait_ticks": wait_ticks,
             "_OutputSignal": OutputSignal,
             "_StopSignal": StopSignal,
             "_LogoError": LogoError,
@@ -156,9 +140,12 @@ class Interpreter(Environment):
             namespace[python_name("P_", name)] = function
         for name in self.procedures:
             namespace[python_name("U_", name)] = self._compile_on_first_call(name)
+            namespace[python_name("G_", name)] = self._compile_generator_on_first_call(name)
         self.namespace = namespace
         self.compiler = Compiler(self, namespace)
         self._compiled_lists: dict[tuple, Callable[[], Any]] = {}
+        self._compiled_generators: dict[tuple, Callable[[], Any]] = {}
+        self._waiting_procedures: frozenset[str] | None = None
 
     def _compile_on_first_call(self, name: str) -> Callable[..., Any]:
         def first_call(*arguments: Any) -> Any:
@@ -168,6 +155,45 @@ class Interpreter(Environment):
             return function(*arguments)
 
         return first_call
+
+    def _compile_generator_on_first_call(self, name: str) -> Callable[..., Any]:
+        def first_call(*arguments: Any) -> Any:
+            definition = self.procedures[name].definition
+            function = self.compiler.compile_procedure(
+                name, definition.inputs, definition.body, generator=True
+            )
+            self.namespace[python_name("G_", name)] = function
+            return (yield from function(*arguments))
+
+        return first_call
+
+    # --- which code can suspend at `wait` -------------------------------------------------
+
+    def may_wait(self, name: str) -> bool:
+        """Whether the procedure can reach `wait` through its body or the ones it calls."""
+        if self._waiting_procedures is None:
+            self._waiting_procedures = self._find_waiting_procedures()
+        return name in self._waiting_procedures
+
+    def list_may_wait(self, value: tuple) -> bool:
+        """Whether running this list can reach `wait`."""
+        names = _words_in(self._tokens_of(value))
+        return "wait" in names or any(self.may_wait(name) for name in names)
+
+    def _find_waiting_procedures(self) -> frozenset[str]:
+        calls = {
+            name: _words_in(procedure.definition.body)
+            for name, procedure in self.procedures.items()
+        }
+        waiting = {name for name, words in calls.items() if "wait" in words}
+        changed = True
+        while changed:
+            changed = False
+            for name, words in calls.items():
+                if name not in waiting and words & waiting:
+                    waiting.add(name)
+                    changed = True
+        return frozenset(waiting)
 
     def define(self, definition: Definition, *, start_generation: bool = True) -> None:
         """Adds or replaces a procedure; primitives cannot be redefined."""
@@ -196,15 +222,25 @@ class Interpreter(Environment):
         self._output.clear()
         return text
 
+    def _tokens_of(self, value: tuple) -> list[n.Token]:
+        """The tokens of a list: as written, when it was a literal, else read again."""
+        tokens = self.namespace["_list_sources"].get(value)
+        return list(tokens) if tokens is not None else tokens_of_value(value)
+
     def compiled_list(self, value: tuple) -> Callable[[], Any]:
         """Gives the function that runs a list (compiled once per generation and value)."""
         function = self._compiled_lists.get(value)
         if function is None:
-            tokens = self.namespace["_list_sources"].get(value)
-            if tokens is None:
-                tokens = tokens_of_value(value)
-            function = self.compiler.compile_list(tokens)
+            function = self.compiler.compile_list(self._tokens_of(value))
             self._compiled_lists[value] = function
+        return function
+
+    def compiled_generator(self, value: tuple) -> Callable[[], Any]:
+        """Gives the generator function that runs a list in a process, suspending at wait."""
+        function = self._compiled_generators.get(value)
+        if function is None:
+            function = self.compiler.compile_list(self._tokens_of(value), generator=True)
+            self._compiled_generators[value] = function
         return function
 
     def run_list(self, value: tuple) -> Any:
@@ -225,7 +261,7 @@ class Interpreter(Environment):
 
     def make_local(self, name: str) -> None:
         """`local` outside compiled code: the variable belongs to the cell."""
-        _local(self.variables, self.toplevel_saved, name)
+        make_local(self.variables, self.toplevel_saved, name)
 
     def run_let(self, bindings: tuple) -> None:
         """`let` with a list built at run time: compile `let [...]` as a one-line list."""
@@ -251,38 +287,59 @@ class Interpreter(Environment):
                 self._new_generation()
             if definition_error is not None:
                 raise definition_error
-            self.execute(lambda: self.compiler.compile_list(instructions, toplevel=True))
+            self.execute(lambda: self.compiler.compile_list(instructions, toplevel=True)())
         except LogoError as error:
             error.output = self.take_output()  # type: ignore[attr-defined]
             raise
         return self.take_output()
 
-    def execute(self, make_function: Callable[[], Callable[[], Any]]) -> Any:
-        """Compiles and calls a function of compiled Logo, turning every failure into a
-        located LogoError and leaving the project usable."""
+    def execute(self, function: Callable[[], Any]) -> Any:
+        """Calls a function that runs Logo code, turning every failure into a located
+        LogoError and leaving the project usable."""
         previous_limit = sys.getrecursionlimit()
         sys.setrecursionlimit(max(previous_limit, RECURSION_LIMIT))
         try:
-            result = make_function()()
+            result = function()
             self.check_result(result)
             return result
         except StopSignal:
             return None
-        except OutputSignal:
-            raise LogoError("output_outside", name="output") from None
-        except LogoError as error:
-            raise locate(error, error.__traceback__) from None
-        except RecursionError as error:
-            raise locate(LogoError("stack_overflow"), error.__traceback__) from None
-        except KeyboardInterrupt as interrupt:
-            raise locate(LogoError("stopped"), interrupt.__traceback__) from None
-        except OverflowError as error:
-            overflow = LogoError("custom", text="number too big")
-            raise locate(overflow, error.__traceback__) from None
-        except Exception as error:
-            internal = LogoError("custom", text=f"internal error: {type(error).__name__}: {error}")
-            internal.kind = "internal"
-            raise locate(internal, error.__traceback__) from None
+        except BaseException as failure:
+            raise self.as_logo_error(failure) from None
         finally:
             self._run_depth = 0
             sys.setrecursionlimit(previous_limit)
+
+    def as_logo_error(self, failure: BaseException) -> LogoError:
+        """Gives the located LogoError for any failure of running Logo code: a Logo error as
+        it is, Python's own (deep recursion, interrupt, overflow) in Logo's words."""
+        if isinstance(failure, LogoError):
+            error = failure
+        elif isinstance(failure, StopSignal):
+            error = LogoError("stop_signal")
+        elif isinstance(failure, OutputSignal):
+            error = LogoError("output_outside", name="output")
+        elif isinstance(failure, RecursionError):
+            error = LogoError("stack_overflow")
+        elif isinstance(failure, KeyboardInterrupt):
+            error = LogoError("stopped")
+        elif isinstance(failure, OverflowError):
+            error = LogoError("custom", text="number too big")
+        elif isinstance(failure, Exception):
+            # A bug of ours must not look like a crash; its kind lets tests catch it.
+            error = LogoError("custom", text=f"internal error: {type(failure).__name__}: {failure}")
+            error.kind = "internal"
+        else:
+            raise failure
+        return locate(error, failure.__traceback__)
+
+
+def _words_in(tokens: Any) -> set[str]:
+    """The bare words of a token run, lists included: the names it may call."""
+    words: set[str] = set()
+    for token in tokens:
+        if isinstance(token, n.Word):
+            words.add(token.name)
+        elif isinstance(token, n.ListLiteral):
+            words |= _words_in(token.items)
+    return words

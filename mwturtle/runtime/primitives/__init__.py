@@ -39,8 +39,11 @@ def primitive(
     arity: tuple[int, int, int],
     outputs: bool | None = True,
     needs_runtime: bool = False,
+    table: dict[str, Primitive] | None = None,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
-    """Registers a function as the primitive `names[0]`, the other names being aliases."""
+    """Registers a function as the primitive `names[0]`, the other names being aliases, in
+    the language's table or in `table` (later stages keep their vocabulary apart)."""
+    target = PRIMITIVES if table is None else table
 
     def register(function: Callable[..., Any]) -> Callable[..., Any]:
         entry = Primitive(
@@ -52,7 +55,7 @@ def primitive(
             doc=(function.__doc__ or "").strip(),
         )
         for name in names:
-            PRIMITIVES[name] = entry
+            target[name] = entry
         return function
 
     return register
@@ -61,7 +64,7 @@ def primitive(
 def all_primitives() -> dict[str, Primitive]:
     """Gives the whole table, every family loaded."""
     # Imported here, not at the top: the family modules import this one for `primitive`.
-    from . import control, lists, logic, math, output, variables  # noqa: F401, PLC0415
+    from . import control, lists, logic, math, output, processes, variables  # noqa: F401, PLC0415
 
     return PRIMITIVES
 

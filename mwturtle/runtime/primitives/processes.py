@@ -1,0 +1,89 @@
+"""Processes: forever, launch, every, when, wait, cancel, stopall (MicroWorlds).
+
+`forever` launches a process and returns at once, as in MicroWorlds; the processes run when
+the clock runs (`Project.run(..., ticks=N)`, `%%logo --ticks N`, or the widget's Play).
+These need a world (pages with a clock): `runtime.world`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ...errors import LogoError
+from ...language.values import Value
+from ..scheduler import wait_ticks
+from . import doesnt_like, primitive
+
+
+def _world(runtime: Any, name: str) -> Any:
+    if runtime.world is None:
+        raise LogoError("custom", text=f"{name} needs a page: use a Project")
+    return runtime.world
+
+
+def _list(name: str, value: Value) -> tuple:
+    if type(value) is not tuple:
+        raise doesnt_like(name, value)
+    return value
+
+
+def _launch(runtime: Any, kind: str, body: tuple, **options: Any) -> None:
+    world = _world(runtime, kind)
+    world.scheduler.launch(
+        kind, body, world.current_owner(), start_tick=world.tick + 1, **options
+    )
+
+
+@primitive("forever", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def forever(runtime: Any, body: Value) -> None:
+    """forever [instructions]: start a process that runs the instructions once every tick,
+    for the current turtle, until cancelled; it returns at once."""
+    _launch(runtime, "forever", _list("forever", body))
+
+
+@primitive("launch", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def launch(runtime: Any, body: Value) -> None:
+    """launch [instructions]: run the instructions once, as a process of their own."""
+    _launch(runtime, "launch", _list("launch", body))
+
+
+@primitive("every", arity=(2, 2, 2), outputs=False, needs_runtime=True)
+def every(runtime: Any, tenths: Value, body: Value) -> None:
+    """every n [instructions]: a process that runs the instructions every n tenths of a
+    second (6·n ticks)."""
+    period = wait_ticks(tenths)
+    if period < 1:
+        raise doesnt_like("every", tenths)
+    _launch(runtime, "every", _list("every", body), period=period)
+
+
+@primitive("when", arity=(2, 2, 2), outputs=False, needs_runtime=True)
+def when(runtime: Any, condition: Value, body: Value) -> None:
+    """when [condition] [instructions]: a process that tests the condition every tick and
+    runs the instructions each time it becomes true."""
+    _launch(runtime, "when", _list("when", body), condition=_list("when", condition))
+
+
+@primitive("wait", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def wait(runtime: Any, tenths: Value) -> None:
+    """wait n: wait n tenths of a second (6·n ticks). In a process the process sleeps and
+    the others go on; typed in a cell, the clock runs for that long."""
+    ticks = wait_ticks(tenths)
+    if runtime.in_process:
+        raise LogoError(
+            "custom", text="wait can't pause here (inside run, ask or a list built at run time)"
+        )
+    _world(runtime, "wait").run_ticks(ticks)
+
+
+@primitive("cancel", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def cancel(runtime: Any, body: Value) -> None:
+    """cancel [instructions]: stop the processes running these instructions (for when, give
+    its condition)."""
+    _world(runtime, "cancel").scheduler.cancel(_list("cancel", body))
+
+
+@primitive("stopall", arity=(0, 0, 0), outputs=False, needs_runtime=True)
+def stopall(runtime: Any) -> None:
+    """stopall: stop every process on the page."""
+    _world(runtime, "stopall").scheduler.stop_all()

@@ -1,0 +1,61 @@
+"""The variable table: shallow binding, one dict of every variable's current value.
+
+A procedure call saves the values its inputs hide and puts them back when it returns;
+`local` and `let` do the same for the names they make. Reading `:x` is one dict lookup,
+whatever the depth of the call stack.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..errors import LogoError
+from ..language.values import Value
+
+UNBOUND: Any = object()  # what a binding hid when the name had no value before
+
+
+class Variables(dict):
+    """Every variable's current value; reading a missing one is a Logo error."""
+
+    __slots__ = ()
+
+    def __missing__(self, name: str) -> Value:
+        raise LogoError("no_value", name=name)
+
+
+def restore(variables: Variables, saved: list[tuple[str, Any]], mark: int = 0) -> None:
+    """Puts back the values hidden by the bindings above `mark`, newest first."""
+    while len(saved) > mark:
+        name, value = saved.pop()
+        if value is UNBOUND:
+            variables.pop(name, None)
+        else:
+            variables[name] = value
+
+
+def make_local(variables: Variables, saved: list[tuple[str, Any]], name: str) -> None:
+    """Hides the variable's value until the owner of `saved` ends; it has no value now."""
+    saved.append((name, variables.pop(name, UNBOUND)))
+
+
+def swap_out(variables: Variables, bindings: list[tuple[str, Any]]) -> list[Any]:
+    """Takes a suspended process's bindings out of the table; gives their values, newest
+    first, for `swap_in`."""
+    values = []
+    for name, hidden in reversed(bindings):
+        values.append(variables.get(name, UNBOUND))
+        if hidden is UNBOUND:
+            variables.pop(name, None)
+        else:
+            variables[name] = hidden
+    return values
+
+
+def swap_in(variables: Variables, bindings: list[tuple[str, Any]], values: list[Any]) -> None:
+    """Puts a resumed process's bindings back, oldest first."""
+    for (name, _hidden), value in zip(bindings, reversed(values), strict=True):
+        if value is UNBOUND:
+            variables.pop(name, None)
+        else:
+            variables[name] = value

@@ -1,0 +1,239 @@
+"""A page: its turtles, its clock and processes, its observer, and its recording.
+
+Moving a turtle moves everything stuck to it. The page works out every pen's path on the
+page: a turtle's own move is a straight line on its (still) plane; a turn of a carrier
+sweeps its passengers along arcs, drawn as chords of at most `ARC_STEP_DEGREES`.
+
+What happens is written to the page's `Recording` (trail segments as they are drawn, the
+turtles' page poses at the end of every tick): the views read that, never the live turtles.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+from ..errors import LogoError
+from ..recording import Recording
+from ..runtime.scheduler import Scheduler
+from ..views.colors import color_number  # moves to world/colors.py once views settle
+from .frames import Pose
+from .turtle import PEN_ERASE, Turtle
+
+# A carried pen's arc is drawn as chords of this many degrees at most: at 300 px from the
+# centre of the turn a chord then strays less than 0.05 px from the true arc.
+ARC_STEP_DEGREES = 2.0
+PAGE_MODES = ("window", "wrap", "fence")
+DEFAULT_WIDTH, DEFAULT_HEIGHT = 640, 480
+WHITE = 9.0
+# New turtles whose name is not a colour take these colours in turn.
+TURTLE_COLORS = (15.0, 105.0, 55.0, 25.0, 115.0, 85.0, 125.0, 35.0)
+
+
+class Page:
+    """One page of a project: turtles on glass planes, a clock, processes, a recording."""
+
+    def __init__(
+        self,
+        name: str,
+        runtime: Any,
+        width: int = DEFAULT_WIDTH,
+        height: int = DEFAULT_HEIGHT,
+    ) -> None:
+        self.name = name
+        self.width, self.height = width, height
+        self.turtles: dict[str, Turtle] = {}
+        self.tick = 0
+        self.timer_zero = 0
+        self.mode = "window"
+        self.background = WHITE
+        self.observer: Turtle | None = None
+        self.scheduler = Scheduler(runtime)
+        self.recording = Recording(page_width=width, page_height=height)
+        # The dynamics step of a tick (mass, velocity, field), set by the world.
+        self.dynamics: Callable[[Page], None] | None = None
+        self._segments: list[tuple[int, float, float, float, float, float, float]] = []
+        self._frame_dirty = True
+
+    def __repr__(self) -> str:
+        return f"Page({self.name!r}, tick={self.tick}, turtles={list(self.turtles)})"
+
+    # --- turtles -------------------------------------------------------------------------
+
+    def new_turtle(self, name: str) -> Turtle:
+        """Gives a new turtle at home, heading north, pen up (as in MicroWorlds)."""
+        if name in self.turtles:
+            raise LogoError("custom", text=f"{name} is already a turtle on this page")
+        try:
+            color = color_number(name)
+        except ValueError:
+            color = TURTLE_COLORS[len(self.turtles) % len(TURTLE_COLORS)]
+        index = self.recording.add_turtle(name, tick=self.tick)
+        turtle = Turtle(name=name, index=index, color=color)
+        self.turtles[name] = turtle
+        self._frame_dirty = True
+        return turtle
+
+    def turtle(self, name: str) -> Turtle:
+        """Gives the turtle with that name, or the Logo error that names it."""
+        turtle = self.turtles.get(name.lower())
+        if turtle is None:
+            raise LogoError("custom", text=f"there is no turtle named {name}")
+        return turtle
+
+    def remove(self, turtle: Turtle) -> None:
+        """Removes a turtle; its passengers' planes go back on the page where they are."""
+        for passenger in list(turtle.passengers):
+            passenger.unstick()
+        turtle.detach()
+        if self.observer is turtle:
+            self.set_observer(None)
+        del self.turtles[turtle.name]
+        self.recording.remove_turtle(turtle.index, tick=self.tick)
+        self._frame_dirty = True
+
+    # --- motion and pens -----------------------------------------------------------------
+
+    def move(self, turtle: Turtle, new_pose: Pose, turn: float = 0.0) -> None:
+        """Moves a turtle on its plane to `new_pose`, turning by `turn` degrees on the way
+        (the turn decides how its passengers sweep), and draws every pen that moves."""
+        carried = turtle.carried()
+        pens = [t for t in (turtle, *carried) if t.pen_down]
+        if not pens:
+            turtle.pose = new_pose
+        elif not carried:
+            start = turtle.page_pose()
+            turtle.pose = new_pose
+            self._line(turtle, start.position, turtle.page_pose().position)
+        else:
+            self._sweep(turtle, new_pose, turn, pens)
+        if self.mode != "window" and turtle.carrier is None:
+            self._keep_on_page(turtle)
+        self._frame_dirty = True
+
+    def _sweep(self, turtle: Turtle, new_pose: Pose, turn: float, pens: list[Turtle]) -> None:
+        old_pose = turtle.pose
+        steps = max(1, math.ceil(abs(turn) / ARC_STEP_DEGREES))
+        previous = [pen.page_pose().position for pen in pens]
+        for step in range(1, steps + 1):
+            if step == steps:
+                turtle.pose = new_pose
+            else:
+                fraction = step / steps
+                turtle.pose = Pose(
+                    old_pose.x + (new_pose.x - old_pose.x) * fraction,
+                    old_pose.y + (new_pose.y - old_pose.y) * fraction,
+                    old_pose.heading + turn * fraction,
+                )
+            current = [pen.page_pose().position for pen in pens]
+            for pen, start, end in zip(pens, previous, current, strict=True):
+                self._line(pen, start, end)
+            previous = current
+
+    def _line(self, turtle: Turtle, start: tuple[float, float], end: tuple[float, float]) -> None:
+        if start == end:
+            return
+        color = self.background if turtle.pen == PEN_ERASE else turtle.color
+        if self.mode == "wrap" and turtle.carrier is None:
+            for piece_start, piece_end in self._wrapped_pieces(start, end):
+                self._segments.append(
+                    (turtle.index, *piece_start, *piece_end, color, turtle.pen_size)
+                )
+            return
+        self._segments.append((turtle.index, *start, *end, color, turtle.pen_size))
+
+    def _wrapped_pieces(
+        self, start: tuple[float, float], end: tuple[float, float]
+    ) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+        """Splits a line where it crosses the page edges, each piece moved onto the page."""
+        half_w, half_h = self.width / 2, self.height / 2
+        (x0, y0), (x1, y1) = start, end
+        cuts = {0.0, 1.0}
+        for low, size, a, b in ((-half_w, self.width, x0, x1), (-half_h, self.height, y0, y1)):
+            if a != b:
+                first, last = sorted((a, b))
+                k = math.ceil((first - low) / size)
+                while low + k * size < last:
+                    cuts.add((low + k * size - a) / (b - a))
+                    k += 1
+        ordered = sorted(t for t in cuts if 0.0 <= t <= 1.0)
+        pieces = []
+        for t0, t1 in zip(ordered, ordered[1:], strict=False):
+            mid_x, mid_y = x0 + (x1 - x0) * (t0 + t1) / 2, y0 + (y1 - y0) * (t0 + t1) / 2
+            shift_x = math.floor((mid_x + half_w) / self.width) * self.width
+            shift_y = math.floor((mid_y + half_h) / self.height) * self.height
+            pieces.append(
+                (
+                    (x0 + (x1 - x0) * t0 - shift_x, y0 + (y1 - y0) * t0 - shift_y),
+                    (x0 + (x1 - x0) * t1 - shift_x, y0 + (y1 - y0) * t1 - shift_y),
+                )
+            )
+        return pieces
+
+    def _keep_on_page(self, turtle: Turtle) -> None:
+        x, y = turtle.page_pose().position
+        half_w, half_h = self.width / 2, self.height / 2
+        if -half_w <= x < half_w and -half_h <= y < half_h:
+            return
+        if self.mode == "fence":
+            raise LogoError("custom", text=f"{turtle.name} hit the fence")
+        wrapped_x = (x + half_w) % self.width - half_w
+        wrapped_y = (y + half_h) % self.height - half_h
+        on_plane = turtle.placement.apply_inverse((wrapped_x, wrapped_y))
+        turtle.pose = turtle.pose.moved_to(*on_plane)
+
+    def touch(self) -> None:
+        """Notes that a turtle's looks changed, so the tick's frame is written again."""
+        self._frame_dirty = True
+
+    def clean(self) -> None:
+        """Erases the drawing (turtles stay)."""
+        self._flush_segments()
+        self.recording.add_event(self.tick, "clean")
+
+    def set_observer(self, turtle: Turtle | None) -> None:
+        """Shows the page from this turtle's point of view (None: the page itself)."""
+        self.observer = turtle
+        self.recording.add_event(self.tick, "observer", value=-1 if turtle is None else turtle.index)
+
+    # --- time ----------------------------------------------------------------------------
+
+    def run_ticks(self, count: int) -> None:
+        """Runs the clock: each tick, every process runs until it yields, then the dynamics
+        step, then the recording of the tick."""
+        for _ in range(count):
+            self.tick += 1
+            try:
+                self.scheduler.run_round(self.tick)
+                if self.dynamics is not None:
+                    self.dynamics(self)
+            finally:
+                self._frame_dirty = True
+                self.record()
+
+    def record(self) -> None:
+        """Writes the segments drawn so far and the turtles' state at the current tick."""
+        self._flush_segments()
+        if not self._frame_dirty:
+            return
+        self._frame_dirty = False
+        turtles = list(self.turtles.values())
+        poses = [turtle.page_pose() for turtle in turtles]
+        self.recording.add_frame(
+            self.tick,
+            [turtle.index for turtle in turtles],
+            [pose.x for pose in poses],
+            [pose.y for pose in poses],
+            [pose.heading for pose in poses],
+            [turtle.visible for turtle in turtles],
+            [turtle.size for turtle in turtles],
+            [turtle.color for turtle in turtles],
+        )
+
+    def _flush_segments(self) -> None:
+        if not self._segments:
+            return
+        columns = list(zip(*self._segments, strict=True))
+        self._segments.clear()
+        self.recording.add_segments(self.tick, *columns)

@@ -1,0 +1,99 @@
+"""A turtle on its glass plane.
+
+Each turtle lives on a plane of its own. `pose` is the turtle on that plane; `placement` is
+the plane on its carrier: on the turtle it is stuck to (`carrier`), or on the page when it is
+not stuck. Placements are stored relative to the carrier, never as page coordinates, so a
+long chain of moves cannot drift: the page pose is always recomputed as
+``carrier page pose @ placement @ pose``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .frames import IDENTITY, Pose
+
+PEN_UP, PEN_DOWN, PEN_ERASE = "up", "down", "erase"
+
+
+@dataclass(eq=False)
+class Turtle:
+    """A named turtle: its pose on its plane, the plane's placement, pen and looks.
+
+    Read its state from Python: `pose` (on its own plane), `page_pose()`, `pen`, `color`
+    (a MicroWorlds colour number), `pen_size`, `visible`, `size`, `velocity` and `mass`.
+    """
+
+    name: str
+    index: int  # its number in the page's recording
+    pose: Pose = IDENTITY
+    placement: Pose = IDENTITY
+    carrier: Turtle | None = None
+    passengers: list[Turtle] = field(default_factory=list)
+    pen: str = PEN_UP
+    color: float = 0.0
+    pen_size: float = 1.0
+    visible: bool = True
+    size: float = 1.0
+    velocity: tuple[float, float] = (0.0, 0.0)
+    mass: float = 1.0
+    fixed: bool = False
+
+    def __repr__(self) -> str:
+        return f"Turtle({self.name!r}, pose={self.pose}, carrier={getattr(self.carrier, 'name', None)})"
+
+    def plane_frame(self) -> Pose:
+        """Gives the page pose of this turtle's plane."""
+        if self.carrier is None:
+            return self.placement
+        return self.carrier.page_pose() @ self.placement
+
+    def page_pose(self) -> Pose:
+        """Gives the turtle's pose on the page, through every plane it is carried on."""
+        if self.carrier is None:
+            return self.placement @ self.pose if self.placement is not IDENTITY else self.pose
+        return self.carrier.page_pose() @ self.placement @ self.pose
+
+    def carried(self) -> list[Turtle]:
+        """Gives every turtle carried by this one, directly or through others."""
+        found: list[Turtle] = []
+        stack = list(self.passengers)
+        while stack:
+            turtle = stack.pop()
+            found.append(turtle)
+            stack.extend(turtle.passengers)
+        return found
+
+    def carriers(self) -> list[Turtle]:
+        """Gives the chain of turtles this one's plane hangs from, nearest first."""
+        chain: list[Turtle] = []
+        carrier = self.carrier
+        while carrier is not None:
+            chain.append(carrier)
+            carrier = carrier.carrier
+        return chain
+
+    def stick_to(self, carrier: Turtle) -> None:
+        """Glues this turtle's plane to `carrier` as it is now: nothing moves."""
+        frame = self.plane_frame()
+        self.detach()
+        self.placement = frame.relative_to(carrier.page_pose())
+        self.carrier = carrier
+        carrier.passengers.append(self)
+
+    def unstick(self) -> None:
+        """Puts this turtle's plane back on the page where it is now."""
+        frame = self.plane_frame()
+        self.detach()
+        self.placement = frame
+
+    def detach(self) -> None:
+        """Takes this turtle off its carrier's passenger list (placement left as is)."""
+        if self.carrier is not None:
+            self.carrier.passengers.remove(self)
+            self.carrier = None
+
+    @property
+    def pen_down(self) -> bool:
+        """Whether moving draws (the eraser draws too, in the background colour)."""
+        return self.pen != PEN_UP

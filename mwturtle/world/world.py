@@ -1,0 +1,77 @@
+"""The world of a project: its pages, the current page and the current turtle.
+
+It is what the runtime knows as `runtime.world`: the clock (`tick`, `run_ticks`), the
+current page's `scheduler`, and who the running code talks to (`current_owner`). The
+current turtle is per page: going to another page talks to the turtle last used there.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..errors import LogoError
+from ..runtime.scheduler import Scheduler
+from .page import Page
+from .turtle import Turtle
+
+
+class World:
+    """Pages with turtles; one is current."""
+
+    def __init__(self, runtime: Any) -> None:
+        self.runtime = runtime
+        self.pages: dict[str, Page] = {}
+        self.page = self.new_page("page1")
+        self._current: dict[str, Turtle | None] = {}
+
+    # --- what the runtime asks -------------------------------------------------------------
+
+    @property
+    def scheduler(self) -> Scheduler:
+        return self.page.scheduler
+
+    @property
+    def tick(self) -> int:
+        return self.page.tick
+
+    def run_ticks(self, count: int) -> None:
+        """Runs the current page's clock for `count` ticks."""
+        self.page.run_ticks(count)
+
+    def current_owner(self) -> Turtle | None:
+        return self._current.get(self.page.name)
+
+    def set_current_owner(self, turtle: Turtle | None) -> None:
+        self._current[self.page.name] = turtle
+
+    # --- pages and turtles -----------------------------------------------------------------
+
+    def new_page(self, name: str) -> Page:
+        """Makes a page and goes to it."""
+        if name in self.pages:
+            raise LogoError("custom", text=f"{name} is already a page")
+        page = Page(name, self.runtime)
+        self.pages[name] = page
+        self.page = page
+        return page
+
+    def get_page(self, name: str) -> Page:
+        """Goes to a page."""
+        page = self.pages.get(name)
+        if page is None:
+            raise LogoError("custom", text=f"there is no page named {name}")
+        self.page.record()
+        self.page = page
+        return page
+
+    def current_turtle(self) -> Turtle:
+        """Gives the turtle being talked to; on a page without turtles, makes t1."""
+        turtle = self.current_owner()
+        if turtle is not None and self.page.turtles.get(turtle.name) is turtle:
+            return turtle
+        if not self.page.turtles:
+            turtle = self.page.new_turtle("t1")
+        else:
+            raise LogoError("custom", text="no turtle is being talked to: use talkto \"name")
+        self.set_current_owner(turtle)
+        return turtle
