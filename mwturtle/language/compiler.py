@@ -499,6 +499,7 @@ def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
         if candidates:
             best = max(candidates, key=lambda span: span[1] - span[0])[2]
     if best is not None:
+        error.node = best  # type: ignore[attr-defined]
         error.locate(best.line, best.column, source_map.procedure)
     else:
         error.locate(None, None, source_map.procedure)

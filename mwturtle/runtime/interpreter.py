@@ -114,7 +114,7 @@ class Interpreter(Environment):
 
     def _new_generation(self) -> None:
         namespace: dict[str, Any] = {
-            "__builtins__": {"range": range, "float": float},
+            "__builtins__": {"range": range, "float": float, "len": len},
             "_V": self.variables,
             "_RT": self,
             "_UNBOUND": UNBOUND,
@@ -331,7 +331,17 @@ class Interpreter(Environment):
             error.kind = "internal"
         else:
             raise failure
-        return locate(error, failure.__traceback__)
+        located = locate(error, failure.__traceback__)
+        self._name_as_typed(located)
+        return located
+
+    def _name_as_typed(self, error: LogoError) -> None:
+        """`fd doesn't like ...` when the user typed fd: the alias, not `forward`."""
+        node = getattr(error, "node", None)
+        if isinstance(node, n.Call) and "name" in error.data:
+            entry = self.primitives.get(node.name)
+            if entry is not None and entry.name == error.data["name"]:
+                error.data["name"] = node.name
 
 
 def _words_in(tokens: Any) -> set[str]:

@@ -40,7 +40,8 @@ class Turtle:
     fixed: bool = False
 
     def __repr__(self) -> str:
-        return f"Turtle({self.name!r}, pose={self.pose}, carrier={getattr(self.carrier, 'name', None)})"
+        carrier = self.carrier.name if self.carrier is not None else None
+        return f"Turtle({self.name!r}, pose={self.pose}, carrier={carrier!r})"
 
     def plane_frame(self) -> Pose:
         """Gives the page pose of this turtle's plane."""
