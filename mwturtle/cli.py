@@ -1,4 +1,5 @@
-"""The command line: `mwturtle run FILE.logo` prints what the program prints."""
+"""The command line: `mwturtle run FILE.logo` prints what the program prints, and can
+draw the page: `--png OUT`, `--svg OUT`, from a turtle's point of view with `--observer`."""
 
 from __future__ import annotations
 
@@ -8,6 +9,8 @@ from pathlib import Path
 
 from .errors import LogoError
 from .project import Project
+from .views.png import render_png
+from .views.svg import render_svg
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -16,12 +19,26 @@ def _parser() -> argparse.ArgumentParser:
     run = commands.add_parser("run", help="run a Logo file")
     run.add_argument("file", type=Path, help="the Logo program")
     run.add_argument("--ticks", type=int, default=0, help="ticks to run after the program")
+    run.add_argument("--png", type=Path, help="write a PNG picture of the page")
+    run.add_argument("--svg", type=Path, help="write an SVG picture of the page")
+    run.add_argument(
+        "--observer",
+        help="draw from this turtle's point of view ('page' for the page itself; "
+        "default: the program's own transfix)",
+    )
+    run.add_argument("--fit", action="store_true", help="scale the picture to what is drawn")
+    run.add_argument("--size", default="640x480", help="picture size in pixels, WxH")
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     """Runs the command line; gives the exit status (1 for a Logo error)."""
-    arguments = _parser().parse_args(argv)
+    parser = _parser()
+    arguments = parser.parse_args(argv)
+    try:
+        width, height = (int(part) for part in arguments.size.lower().split("x"))
+    except ValueError:
+        parser.error(f"--size wants WxH, like 640x480, not {arguments.size}")
     try:
         source = arguments.file.read_text(encoding="utf-8")
     except OSError as error:
@@ -29,12 +46,30 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     project = Project()
     project.interpreter.on_output = lambda text: print(text, end="", flush=True)
+    status = 0
     try:
         project.run(source, ticks=arguments.ticks)
     except LogoError as error:
         print(f"{arguments.file}: {error.describe()}", file=sys.stderr)
-        return 1
-    return 0
+        status = 1
+    if arguments.png or arguments.svg:
+        recording = project.page.recording
+        observer = recording.observer_at()
+        if arguments.observer:
+            name = arguments.observer.lower()
+            if name == "page":
+                observer = None
+            elif name in recording.turtle_names:
+                observer = recording.index_of(name)
+            else:
+                print(f"mwturtle: there is no turtle named {name}", file=sys.stderr)
+                return 2
+        options = {"width": width, "height": height, "fit": arguments.fit}
+        if arguments.png:
+            arguments.png.write_bytes(render_png(recording, None, observer, **options))
+        if arguments.svg:
+            arguments.svg.write_text(render_svg(recording, None, observer, **options))
+    return status
 
 
 if __name__ == "__main__":
