@@ -33,6 +33,8 @@ class Project:
         interpreter = self.interpreter
         try:
             printed = interpreter.run(source)
+            # The state the cell left is the start of the ticks to come (and their trails).
+            self.page.record()
             if ticks:
                 interpreter.execute(lambda: self.world.run_ticks(ticks))
         except LogoError as error:

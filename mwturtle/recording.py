@@ -205,29 +205,11 @@ class Recording:
         if not all(map(math.isfinite, (x0, y0, x1, y1, color, width))):
             raise ValueError(f"segment with a non-finite value: {(x0, y0, x1, y1, color, width)}")
         if start_tick is None:
-            start_tick = tick
-            if (
-                np.float32(x0) == self._latest_x[turtle]
-                and np.float32(y0) == self._latest_y[turtle]
-                and self._frame_tick(-1) < tick
-            ):
-                start_tick = tick - 1
+            start_tick = int(self._default_start_tick(tick, turtle, x0, y0))
         self._last_tick = tick
-        self._segments.append(
-            {
-                "tick": tick,
-                "start_tick": start_tick,
-                "turtle": turtle,
-                "x0": x0,
-                "y0": y0,
-                "x1": x1,
-                "y1": y1,
-                "color": color,
-                "width": width,
-            }
-        )
-        if self._segments.length > self.max_segments:
-            self._enforce_segment_bound()
+        self._make_room_for_segments(1, tick)
+        row = (tick, start_tick, turtle, x0, y0, x1, y1, color, width)
+        self._segments.append(dict(zip(SEGMENT_COLUMNS, row, strict=True)))
 
     def add_segments(  # noqa: PLR0917 - the columns of a segment, in schema order
         self,
@@ -244,35 +226,39 @@ class Recording:
         """Record many segments drawn in one tick; each input is an array or a scalar
         (broadcast). `start_tick` defaults per segment as in `add_segment`."""
         tick = self._checked_tick(tick)
+        inputs = (turtle, x0, y0, x1, y1, color, width)
+        arrays = np.broadcast_arrays(*(np.atleast_1d(np.asarray(value)) for value in inputs))
         columns = dict(
-            zip(
-                ("turtle", "x0", "y0", "x1", "y1", "color", "width"),
-                np.broadcast_arrays(
-                    *(
-                        np.atleast_1d(np.asarray(value))
-                        for value in (turtle, x0, y0, x1, y1, color, width)
-                    )
-                ),
-                strict=True,
-            )
+            zip(("turtle", "x0", "y0", "x1", "y1", "color", "width"), arrays, strict=True)
         )
         count = len(columns["x0"])
         turtles = columns["turtle"].astype(np.int64)
         self._checked_turtles(turtles)
-        values = np.stack([columns[name] for name in ("x0", "y0", "x1", "y1", "color", "width")])
-        if not np.all(np.isfinite(values.astype(np.float64))):
+        if not np.all(np.isfinite(np.stack(arrays[1:]).astype(np.float64))):
             raise ValueError("segments with non-finite values")
         if start_tick is None:
-            continues = (
-                (columns["x0"].astype(np.float32) == self._latest_x[turtles])
-                & (columns["y0"].astype(np.float32) == self._latest_y[turtles])
-                & (self._frame_tick(-1) < tick)
-            )
-            start_tick = np.where(continues, tick - 1, tick)
+            start_tick = self._default_start_tick(tick, turtles, columns["x0"], columns["y0"])
         self._last_tick = tick
-        self._segments.extend(count, {**columns, "tick": tick, "start_tick": start_tick})
-        if self._segments.length > self.max_segments:
-            self._enforce_segment_bound()
+        columns["start_tick"] = np.broadcast_to(start_tick, (count,))
+        skipped = self._make_room_for_segments(count, tick)
+        kept = {name: values[skipped:] for name, values in columns.items()}
+        self._segments.extend(count - skipped, {**kept, "tick": tick})
+
+    def _default_start_tick(
+        self, tick: int, turtle: ArrayLike, x0: ArrayLike, y0: ArrayLike
+    ) -> NDArray[np.int64]:
+        """Give the tick each segment's start point was reached (scalars or arrays).
+
+        A segment that starts where the latest frame, of an earlier tick, left its turtle is
+        a move that began as this tick began: its start belongs to the previous tick. Any
+        other start was reached during this tick.
+        """
+        continues = (
+            (np.float32(x0) == self._latest_x[turtle])
+            & (np.float32(y0) == self._latest_y[turtle])
+            & (self._frame_tick(-1) < tick)
+        )
+        return np.where(continues, tick - 1, tick)
 
     def add_frame(  # noqa: PLR0917 - the columns of a frame row, in schema order
         self,
@@ -285,27 +271,35 @@ class Recording:
         size: ArrayLike,
         color: ArrayLike,
     ) -> bool:
-        """Record the state of every live turtle at the end of a tick (equal-length inputs).
+        """Record the state of every live turtle at the end of a tick (arrays or scalars).
 
         Gives whether the frame was stored: one equal to the previous frame is not.
         """
         tick = self._checked_tick(tick)
-        headings = np.mod(np.asarray(heading, dtype=np.float64), 360.0).astype(np.float32)
+        turtles = np.asarray(turtles, dtype=np.int32).reshape(-1)
+        count = len(turtles)
+
+        def column(values: ArrayLike, dtype: type) -> NDArray:
+            array = np.asarray(values, dtype=dtype)
+            if array.ndim == 0:
+                return np.full(count, array)  # a scalar holds for every turtle
+            if array.shape != (count,):
+                raise ValueError("add_frame needs inputs of one length")
+            return array
+
+        headings = np.mod(column(heading, np.float64), 360.0).astype(np.float32)
         row = {
-            "turtle": np.asarray(turtles, dtype=np.int32).reshape(-1),
-            "x": np.asarray(x, dtype=np.float32).reshape(-1),
-            "y": np.asarray(y, dtype=np.float32).reshape(-1),
+            "turtle": turtles,
+            "x": column(x, np.float32),
+            "y": column(y, np.float32),
             # Rounding to float32 can turn 359.99999 into 360: fold it back to 0.
-            "heading": np.where(headings >= 360.0, 0.0, headings).astype(np.float32).reshape(-1),
-            "size": np.asarray(size, dtype=np.float32).reshape(-1),
-            "color": np.asarray(color, dtype=np.float32).reshape(-1),
-            "visible": np.asarray(visible, dtype=bool).astype(np.uint8).reshape(-1),
+            "heading": np.where(headings >= 360.0, np.float32(0), headings),
+            "size": column(size, np.float32),
+            "color": column(color, np.float32),
+            "visible": column(visible, np.bool_).astype(np.uint8),
         }
-        count = len(row["turtle"])
-        if any(len(column) != count for column in row.values()):
-            raise ValueError("add_frame needs inputs of equal length")
         self._checked_turtles(row["turtle"])
-        if len(np.unique(row["turtle"])) != count:
+        if len(set(turtles.tolist())) != count:
             raise ValueError("a turtle appears twice in one frame")
         floats = np.stack([row[name] for name in ("x", "y", "heading", "size", "color")])
         if not np.all(np.isfinite(floats)):
@@ -313,12 +307,11 @@ class Recording:
         self._last_tick = tick
         if self._same_as_latest_frame(row):
             return False
+        self._make_room_for_rows(count, tick)
         start = self._dropped_rows + self._rows.length
         self._frames.append({"tick": tick, "start": start})
         self._rows.extend(count, row)
         self._remember_latest_frame(row["turtle"], row["x"], row["y"])
-        if self._rows.length > self.max_frame_rows:
-            self._enforce_row_bound()
         return True
 
     def _remember_latest_frame(
@@ -340,27 +333,42 @@ class Recording:
 
     # --- the memory bound -------------------------------------------------------------
 
-    def _enforce_segment_bound(self) -> None:
-        # Forget down to 3/4 of the bound, so the copying is amortised over many appends.
-        ticks = self._segments.column("tick")
-        excess = len(ticks) - (self.max_segments * 3) // 4
-        horizon = int(ticks[excess - 1]) + 1
-        if np.searchsorted(ticks, horizon, "left") < len(ticks):
-            self._forget_before(horizon)
-            return
-        # One tick drew more than the whole budget: keep only its newest segments.
-        self._forget_before(int(ticks[-1]))
-        excess = self._segments.length - (self.max_segments * 3) // 4
-        self._segments.drop_front(excess)
-        self._dropped_segments += excess
+    def _make_room_for_segments(self, incoming: int, tick: int) -> int:
+        """Forget the oldest ticks so `incoming` more segments of `tick` fit the bound.
 
-    def _enforce_row_bound(self) -> None:
+        Gives how many of the incoming segments (the oldest) to skip: only when one tick
+        draws more than the bound by itself.
+        """
+        held = self._segments.length
+        if held + incoming <= self.max_segments:
+            return 0
+        # Down to 3/4 of the bound, so the copying is amortised over many appends.
+        target = (self.max_segments * 3) // 4
+        excess = held + incoming - target
+        ticks = self._segments.column("tick")
+        horizon = int(ticks[excess - 1]) + 1 if excess <= held else tick + 1
+        if horizon <= tick:
+            self._forget_before(horizon)
+            return 0
+        # This tick alone is over the budget: keep its newest segments.
+        self._forget_before(tick)
+        held = self._segments.length
+        gone = min(held, held + incoming - target)
+        self._segments.drop_front(gone)
+        skipped = max(0, incoming - target)
+        self._dropped_segments += gone + skipped
+        return skipped
+
+    def _make_room_for_rows(self, incoming: int, tick: int) -> None:
+        """Forget the oldest ticks so a frame of `incoming` rows fits the bound (the frame in
+        force is always kept)."""
+        if self._rows.length + incoming <= self.max_frame_rows or self._frames.length < 2:
+            return  # (the latest frame is always kept: with one, there is nothing to forget)
+        excess = self._rows.length + incoming - (self.max_frame_rows * 3) // 4
         starts = self._frames.column("start") - self._dropped_rows
-        excess = self._rows.length - (self.max_frame_rows * 3) // 4
         frame = int(np.searchsorted(starts, excess - 1, "right")) - 1
-        # The next frame becomes the oldest one kept (the latest is always kept).
-        frame = min(frame + 1, self._frames.length - 1)
-        self._forget_before(self._frame_tick(frame))
+        # Frames up to that one go: the next one (or the new one) becomes the oldest.
+        self._forget_before(self._frame_tick(frame + 1) if frame + 1 < len(starts) else tick)
 
     def _forget_before(self, horizon: int) -> None:
         """Forget the segments and frames of ticks before `horizon`, keeping the frame in
@@ -379,6 +387,13 @@ class Recording:
         self._horizon = horizon
 
     # --- queries ----------------------------------------------------------------------
+
+    def _tick_range(self, table: Columns, tick_from: int, tick_to: int | None) -> tuple[int, int]:
+        """Give the rows [start, stop) of `table` whose tick is in [tick_from, tick_to]."""
+        ticks = table.column("tick")
+        tick_to = self._last_tick if tick_to is None else tick_to
+        start = int(np.searchsorted(ticks, tick_from, "left"))
+        return start, max(start, int(np.searchsorted(ticks, tick_to, "right")))
 
     def _frame_tick(self, frame: int) -> int:
         return int(self._frames.value("tick", frame)) if self._frames.length else -1
@@ -419,10 +434,7 @@ class Recording:
 
     def segments(self, tick_from: int = 0, tick_to: int | None = None) -> Segments:
         """Give every held segment drawn in ticks [tick_from, tick_to], cleaned or not."""
-        ticks = self._segments.column("tick")
-        start = int(np.searchsorted(ticks, tick_from, "left"))
-        stop = int(np.searchsorted(ticks, self._last_tick if tick_to is None else tick_to, "right"))
-        return self._segment_slice(start, max(start, stop))
+        return self._segment_slice(*self._tick_range(self._segments, tick_from, tick_to))
 
     def visible_segments(self, tick: int | None = None) -> Segments:
         """Give the trail on the page at `tick`: the segments drawn up to it, after its last
@@ -437,10 +449,7 @@ class Recording:
 
     def events(self, tick_from: int = 0, tick_to: int | None = None) -> Events:
         """Give the events of ticks [tick_from, tick_to]; `mark` counts held segments."""
-        ticks = self._events.column("tick")
-        start = int(np.searchsorted(ticks, tick_from, "left"))
-        stop = int(np.searchsorted(ticks, self._last_tick if tick_to is None else tick_to, "right"))
-        stop = max(start, stop)
+        start, stop = self._tick_range(self._events, tick_from, tick_to)
         column = self._events.column
         marks = np.maximum(column("mark", start, stop) - self._dropped_segments, 0)
         return Events(
@@ -502,13 +511,11 @@ class Recording:
         The layout is in docs/recording.md; `Recording.from_bytes` reads it back.
         """
         tick_to = self._last_tick if tick_to is None else min(tick_to, self._last_tick)
-        frame_ticks = self._frames.column("tick")
-        first = int(np.searchsorted(frame_ticks, tick_from, "left"))
-        last = max(first, int(np.searchsorted(frame_ticks, tick_to, "right")))
+        first, last = self._tick_range(self._frames, tick_from, tick_to)
         first_row = self._row_range(first)[0] if first < last else 0
         stop_row = self._row_range(last - 1)[1] if first < last else 0
-        segments = self.segments(tick_from, tick_to)
-        first_segment = int(np.searchsorted(self._segments.column("tick"), tick_from, "left"))
+        first_segment, stop_segment = self._tick_range(self._segments, tick_from, tick_to)
+        segments = self._segment_slice(first_segment, stop_segment)
         events = self.events(tick_from, tick_to)
         starts = self._frames.column("start", first, last) - self._dropped_rows - first_row
         chunk = Chunk(
@@ -518,7 +525,7 @@ class Recording:
             page_width=self.page_width,
             page_height=self.page_height,
             names=list(self._names),
-            frames={"tick": frame_ticks[first:last], "start": starts},
+            frames={"tick": self._frames.column("tick", first, last), "start": starts},
             rows={name: self._rows.column(name, first_row, stop_row) for name in ROW_COLUMNS},
             segments={name: getattr(segments, name) for name in SEGMENT_COLUMNS},
             events={

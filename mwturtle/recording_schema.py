@@ -101,9 +101,9 @@ class Frame:
 
     tick: int
     turtle: NDArray[np.int32]
-    x: NDArray[np.float32]
-    y: NDArray[np.float32]
-    heading: NDArray[np.float32]
+    x: NDArray[np.floating]
+    y: NDArray[np.floating]
+    heading: NDArray[np.floating]
     visible: NDArray[np.bool_]
     size: NDArray[np.float32]
     color: NDArray[np.float32]
@@ -116,6 +116,7 @@ class Frame:
 class Segments:
     """Trail segments in drawing order: parallel arrays, one entry per segment.
 
+    Coordinates are float32 as recorded, float64 once a view has mapped them.
     `tick` is the tick the segment was drawn in; `start_tick` the tick at which its start
     point was reached (the previous tick when a move starts from where the last tick left it).
     """
@@ -123,10 +124,10 @@ class Segments:
     tick: NDArray[np.int32]
     start_tick: NDArray[np.int32]
     turtle: NDArray[np.int32]
-    x0: NDArray[np.float32]
-    y0: NDArray[np.float32]
-    x1: NDArray[np.float32]
-    y1: NDArray[np.float32]
+    x0: NDArray[np.floating]
+    y0: NDArray[np.floating]
+    x1: NDArray[np.floating]
+    y1: NDArray[np.floating]
     color: NDArray[np.float32]
     width: NDArray[np.float32]
 

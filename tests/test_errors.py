@@ -25,7 +25,7 @@ from mwturtle.runtime.primitives import all_primitives
         ("print first []", "first doesn't like [] as input", 1, 7),
         ("print :nosuch", "nosuch has no value", 1, 7),
         ("3", "You don't say what to do with 3", 1, 1),
-        ("print 1\n  print 2 / 0", "/ can't divide by zero", 2, 11),
+        ("print 1\n  print 2 / 0", "/ doesn't like 0 as input", 2, 11),
         ("print [1 2", "missing ']'", 1, 7),
         ("print 1]", "unexpected ']'", 1, 8),
         ("print (sum 1 2", "missing ')'", 1, 7),

@@ -24,6 +24,7 @@ neither start-up nor the X server is counted.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import shutil
@@ -31,9 +32,10 @@ import signal
 import subprocess
 import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import IO
 
 MARK = "@@mwt-oracle-5c1e@@"
 OUT_NAME = "mwtoracle.out"
@@ -182,12 +184,12 @@ def _case_source(index: int, case: str) -> str:
 # Running UCBLogo
 
 
-def _start(program: Path) -> subprocess.Popen[bytes]:
+def _start(program: Path, console: IO[bytes]) -> subprocess.Popen[bytes]:
     return subprocess.Popen(
         ["xvfb-run", "-a", "ucblogo", program.name],
         cwd=program.parent,
         stdin=subprocess.DEVNULL,
-        stdout=subprocess.PIPE,
+        stdout=console,  # a file, not a pipe: a full pipe would stall UCBLogo
         stderr=subprocess.STDOUT,
         start_new_session=True,  # its own process group: xvfb-run, Xvfb and ucblogo
     )
@@ -200,10 +202,8 @@ def _stop(proc: subprocess.Popen[bytes]) -> None:
             os.killpg(proc.pid, signal.SIGTERM)
             proc.wait(timeout=3)
         except (ProcessLookupError, subprocess.TimeoutExpired):
-            try:
+            with contextlib.suppress(ProcessLookupError):
                 os.killpg(proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
             proc.wait()
 
 
@@ -215,7 +215,11 @@ def _read(path: Path) -> str:
 
 
 def _run_file(
-    directory: Path, source: str, done_marker, case_timeout: float, total_timeout: float
+    directory: Path,
+    source: str,
+    done_marker: Callable[[str], int],
+    case_timeout: float,
+    total_timeout: float,
 ) -> tuple[str, bool, str]:
     """Run `source` in UCBLogo; return (file text, whether it was killed, UCBLogo's console).
 
@@ -226,24 +230,23 @@ def _run_file(
     out = directory / OUT_NAME
     out.unlink(missing_ok=True)
     program.write_text(source + "bye\n", encoding="utf-8")
-    proc = _start(program)
-    started = last_progress = time.monotonic()
-    done = 0
-    killed = False
-    while proc.poll() is None:
-        time.sleep(0.02)
-        now = time.monotonic()
-        count = done_marker(_read(out))
-        if count != done:
-            done, last_progress = count, now
-        if now - last_progress > case_timeout or now - started > total_timeout:
-            _stop(proc)
-            killed = True
-            break
-    console = proc.stdout.read().decode("utf-8", errors="replace") if proc.stdout else ""
-    if proc.stdout:
-        proc.stdout.close()
-    return _read(out), killed, console
+    console_path = directory / "console.txt"
+    with console_path.open("wb") as console:
+        proc = _start(program, console)
+        started = last_progress = time.monotonic()
+        done = 0
+        killed = False
+        while proc.poll() is None:
+            time.sleep(0.02)
+            now = time.monotonic()
+            count = done_marker(_read(out))
+            if count != done:
+                done, last_progress = count, now
+            if now - last_progress > case_timeout or now - started > total_timeout:
+                _stop(proc)
+                killed = True
+                break
+    return _read(out), killed, _read(console_path)
 
 
 def _parse_case(index: int, chunk: str) -> CaseResult:
@@ -256,7 +259,7 @@ def _parse_case(index: int, chunk: str) -> CaseResult:
         return CaseResult(output=output)
     lines = tail.split("\n")
     # tail is "\n<code>\n<message>\n<procedure>\n<line>\n"
-    code_text, message, procedure, line = (lines[1:5] + ["", "", "", ""])[:4]
+    code_text, message, procedure, line = [*lines[1:5], "", "", "", ""][:4]
     return CaseResult(
         output=output,
         error=message,
@@ -339,11 +342,13 @@ class Timing:
 
 
 def time_ucblogo(
-    program: str, *, repeats: int = 3, timeout: float = 600.0
+    program: str, *, setup: str = "", repeats: int = 3, timeout: float = 600.0
 ) -> Timing:
     """Time `program` (definitions plus top-level lines) in one UCBLogo process.
 
-    The definitions are loaded once, untimed. The top-level lines run `repeats` times, each
+    The definitions are loaded once, untimed, and the top-level lines of `setup` (say, a
+    ``make`` of the input data) run once, untimed. The program's top-level lines run
+    `repeats` times, each
     between two clock readings (``shell [date +%s%N]``); an empty program is timed the same
     way in the same process and its best time -- the clock overhead -- is subtracted from the
     program's best time. Start-up of UCBLogo and of the X server are never inside the clock.
@@ -351,6 +356,8 @@ def time_ucblogo(
     require_ucblogo()
     definitions, body = split_program(program)
     check_brackets(body)
+    setup_definitions, setup_body = split_program(setup)
+    definitions = "\n".join(part for part in (setup_definitions, definitions, setup_body) if part)
     out = _word(OUT_NAME)
 
     def timed(tag: str, lines: str) -> str:

@@ -360,13 +360,17 @@ class Compiler:
         left = self.expression(fb, context, tree.left, tree.op)
         return build([OPERATORS[tree.op], "(", left, ", ", right, ")"], tree)
 
-    def condition(self, fb: FunctionBuilder, context: Context, tree: n.Token) -> Expr:
-        """Gives a Python truth expression for a Logo condition (true/false words)."""
+    def condition(
+        self, fb: FunctionBuilder, context: Context, tree: n.Token, caller: str
+    ) -> Expr:
+        """Gives a Python truth expression for a Logo condition (true/false words); a value
+        that is neither is an error of `caller`."""
         if isinstance(tree, n.Operator) and tree.op in BOOL_OPERATORS and tree.left is not None:
             left = self.expression(fb, context, tree.left, tree.op)
             right = self.expression(fb, context, tree.right, tree.op)
             return build([BOOL_OPERATORS[tree.op], "(", left, ", ", right, ")"], tree)
-        return build(["_truth(", self.expression(fb, context, tree), ")"], tree)
+        value = self.expression(fb, context, tree, caller)
+        return build(["_truth(", value, f", {caller!a})"], tree)
 
     def value_of_call(
         self, fb: FunctionBuilder, context: Context, tree: n.Call, caller: str = "?"

@@ -19,9 +19,16 @@ def _fallback(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n
 @special_form("output", "op")
 def compile_output(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
                    statement: bool) -> Expr | None:
-    if not statement:
-        return None
     value = compiler.expression(fb, context, call.args[0], call.name)
+    if context.kind == "toplevel":
+        fault = f"_fault('output_outside', name={call.name!a})"
+        if not statement:
+            return build([f"({fault})"], call)
+        fb.emit(fault, call)
+        return None
+    if not statement:
+        # `print output 3` outputs 3 from the procedure before print can run.
+        return build(["_raise_output(", value, ")"], call)
     if context.kind == "procedure":
         fb.emit(build(["return ", value]), call)
     elif context.kind == "list":
@@ -34,6 +41,9 @@ def compile_output(compiler: Compiler, fb: FunctionBuilder, context: Context, ca
 @special_form("stop")
 def compile_stop(compiler: Compiler, fb: FunctionBuilder, context: Context, call: n.Call,
                  statement: bool) -> Expr | None:
+    if context.kind == "toplevel":
+        fb.emit("_fault('output_outside', name='stop')", call)
+        return None
     if not statement:
         return None
     fb.emit("return None" if context.kind == "procedure" else "raise _StopSignal()", call)
@@ -46,7 +56,7 @@ def compile_if(compiler: Compiler, fb: FunctionBuilder, context: Context, call: 
     condition, body = call.args
     if not statement or not _is_literal_list(body):
         return _fallback(compiler, fb, context, call)
-    fb.emit(build(["if ", compiler.condition(fb, context, condition), ":"]), call)
+    fb.emit(build(["if ", compiler.condition(fb, context, condition, "if"), ":"]), call)
     _indented_block(compiler, fb, context, body)
     return None
 
@@ -56,7 +66,8 @@ def compile_ifelse(compiler: Compiler, fb: FunctionBuilder, context: Context, ca
                    statement: bool) -> Expr | None:
     condition, when_true, when_false = call.args
     if statement and _is_literal_list(when_true) and _is_literal_list(when_false):
-        fb.emit(build(["if ", compiler.condition(fb, context, condition), ":"]), call)
+        test = compiler.condition(fb, context, condition, "ifelse")
+        fb.emit(build(["if ", test, ":"]), call)
         _indented_block(compiler, fb, context, when_true)
         fb.emit("else:")
         _indented_block(compiler, fb, context, when_false)
@@ -65,7 +76,7 @@ def compile_ifelse(compiler: Compiler, fb: FunctionBuilder, context: Context, ca
         true_value = compiler.inline_expression(fb, context, when_true)
         false_value = compiler.inline_expression(fb, context, when_false)
         if true_value is not None and false_value is not None:
-            test = compiler.condition(fb, context, condition)
+            test = compiler.condition(fb, context, condition, "ifelse")
             return build(["(", true_value, " if ", test, " else ", false_value, ")"], call)
     return _fallback(compiler, fb, context, call)
 
@@ -111,7 +122,7 @@ def compile_while(compiler: Compiler, fb: FunctionBuilder, context: Context, cal
     if not statement or test is None or not _is_literal_list(body):
         return _fallback(compiler, fb, context, call)
     negation = "not " if call.name == "until" else ""
-    fb.emit(build([f"while {negation}_truth(", test, "):"]), call)
+    fb.emit(build([f"while {negation}_truth(", test, f", {call.name!a}):"]), call)
     _indented_block(compiler, fb, context, body)
     return None
 

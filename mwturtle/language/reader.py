@@ -7,6 +7,7 @@ rules, and rebuilds each list's words from the source text.
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
@@ -17,7 +18,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 
 from ..errors import LogoError
 from . import nodes as n
-from .values import Value, parse_number
+from .values import Value, list_word, parse_number
 
 _PARSER = Lark(
     (Path(__file__).parent / "grammar.lark").read_text(encoding="utf-8"),
@@ -84,8 +85,18 @@ def _where(tok: LarkToken) -> dict:
     return {"line": tok.line, "column": tok.column, "start": tok.start_pos, "end": tok.end_pos}
 
 
+_ESCAPES = re.compile(r"\\(.)|\|([^|]*)\|", re.DOTALL)
+
+
+def unescape(text: str) -> str:
+    """Gives a word's characters: `\\x` is x, `|a b|` is a b (UCBLogo's quoting)."""
+    if "\\" not in text and "|" not in text:
+        return text
+    return _ESCAPES.sub(lambda match: match.group(1) or match.group(2) or "", text)
+
+
 def _token(tok: LarkToken) -> n.Token:
-    kind, raw, where = tok.type, str(tok), _where(tok)
+    kind, raw, where = tok.type, unescape(str(tok)), _where(tok)
     if kind == "NUMBER":
         number = parse_number(raw)
         return n.Number(value=number if number is not None else float(raw), **where)
@@ -135,7 +146,8 @@ def _list_value(items: list[n.Token], text: str) -> tuple:
             run_end = item
             continue
         if run_start is not None and run_end is not None:
-            words.append(text[run_start.start : run_end.end])
+            raw = text[run_start.start : run_end.end]
+            words.append(list_word(raw) if raw == unescape(raw) else unescape(raw))
             run_start = run_end = None
         if isinstance(item, n.ListLiteral):
             words.append(item.value)

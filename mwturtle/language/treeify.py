@@ -137,6 +137,16 @@ class _Treeifier:
                 raise _fault(token or self.tokens[-1], "unexpected_close_paren")
             at = token or self.tokens[-1]
             raise _fault(at, "not_enough_inputs", hint=self._variable_hint(caller), name=caller)
+        if (
+            isinstance(token, n.Infix)
+            and token.op == "-"
+            and not token.unary
+            and caller is not None
+            and isinstance(self.tokens[self.position - 1], n.Word)
+        ):
+            # UCBLogo: a minus spaced on both sides right after a procedure's name is
+            # subtraction with nothing before it (`print - 3` lacks an input).
+            raise _fault(token, "not_enough_inputs", name=caller)
         self.take()
         if isinstance(token, n.Number):
             return n.Literal(value=token.value, **_at(token))

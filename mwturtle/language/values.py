@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import re
+from functools import lru_cache
 from typing import TypeAlias
 
 Value: TypeAlias = str | int | float | tuple
@@ -27,8 +28,10 @@ def logo_bool(flag: bool) -> str:
     return TRUE if flag else FALSE
 
 
+@lru_cache(maxsize=65536)
 def parse_number(word: str) -> int | float | None:
-    """Gives the number a word spells, or None when it is not a number."""
+    """Gives the number a word spells, or None when it is not a number (cached: list data
+    is compared and added as words again and again)."""
     if not _NUMBER_WORD.fullmatch(word):
         return None
     if "." in word or "e" in word or "E" in word:
@@ -43,6 +46,16 @@ def as_number(value: Value) -> int | float | None:
     if type(value) is str:
         return parse_number(value)
     return None
+
+
+def list_word(text: str) -> Value:
+    """Gives a word read inside a list: a number when the text is exactly how Logo prints
+    that number (so `[1 2 -3]` holds numbers and sorts fast), else the text as written
+    (`[2.50 007 1e3]` keep their spelling)."""
+    number = parse_number(text)
+    if number is not None and format_number(number) == text:
+        return number
+    return text
 
 
 def format_number(number: int | float) -> str:
@@ -76,8 +89,13 @@ def format_value(value: Value, *, top: bool = True, brackets: bool = False) -> s
 
 
 def show_form(value: Value) -> str:
-    """Gives the form `show` prints and error messages quote: lists keep their brackets."""
+    """Gives the form `show` prints: lists keep their brackets."""
     return format_value(value, brackets=True)
+
+
+def quoted_form(value: Value) -> str:
+    """Gives a value as an error message quotes it: as `show` does, the empty word as ||."""
+    return "||" if value == "" else show_form(value)
 
 
 def equal(a: Value, b: Value) -> bool:

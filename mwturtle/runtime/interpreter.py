@@ -68,6 +68,10 @@ def _no_input(procedure: str, variable: str) -> None:
     raise LogoError("custom", text=f"{procedure} got no value for :{variable}")
 
 
+def _raise_output(value: Value) -> None:
+    raise OutputSignal(value)
+
+
 def _fault(kind: str, hint: str | None = None, **data: str) -> None:
     raise LogoError(kind, hint=hint, **data)
 
@@ -124,6 +128,7 @@ class Interpreter(Environment):
             "_didnt_output": _didnt_output,
             "_no_input": _no_input,
             "_fault": _fault,
+            "_raise_output": _raise_output,
             "_truth": truth,
             "_repeat_count": repeat_count,
             "_wait_ticks": wait_ticks,
@@ -287,7 +292,8 @@ class Interpreter(Environment):
                 self._new_generation()
             if definition_error is not None:
                 raise definition_error
-            self.execute(lambda: self.compiler.compile_list(instructions, toplevel=True)())
+            # Compiled inside `execute`, so that even a failure to compile is a LogoError.
+            self.execute(lambda: self.compiler.compile_list(instructions, toplevel=True)())  # noqa: PLW0108
         except LogoError as error:
             error.output = self.take_output()  # type: ignore[attr-defined]
             raise
@@ -302,8 +308,6 @@ class Interpreter(Environment):
             result = function()
             self.check_result(result)
             return result
-        except StopSignal:
-            return None
         except BaseException as failure:
             raise self.as_logo_error(failure) from None
         finally:
@@ -316,7 +320,9 @@ class Interpreter(Environment):
         if isinstance(failure, LogoError):
             error = failure
         elif isinstance(failure, StopSignal):
-            error = LogoError("stop_signal")
+            # Ends a process quietly; at the top of a cell it is UCBLogo's error.
+            error = LogoError("output_outside", name="stop")
+            error.stop_signal = True  # type: ignore[attr-defined]
         elif isinstance(failure, OutputSignal):
             error = LogoError("output_outside", name="output")
         elif isinstance(failure, RecursionError):

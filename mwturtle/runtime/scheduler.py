@@ -136,7 +136,7 @@ class Scheduler:
             error = runtime.as_logo_error(failure)
             if error.kind == "stopped":
                 raise error from None
-            if error.kind != "stop_signal":
+            if not getattr(error, "stop_signal", False):
                 owner_name = getattr(process.owner, "name", "") or "page"
                 report = ProcessError(owner_name, tick, error)
                 self.errors.append(report)

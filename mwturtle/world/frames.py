@@ -46,12 +46,13 @@ def sin_cos(degrees: float) -> Point:
     radians = math.radians(rest)
     sine, cosine = math.sin(radians), math.cos(radians)
     # Rotating (sin, cos) by a whole quadrant only swaps and negates: no rounding.
-    return {
-        0: (sine, cosine),
-        1: (cosine, -sine),
-        2: (-sine, -cosine),
-        3: (-cosine, sine),
-    }[int(quadrant)]
+    if quadrant == 0.0:
+        return (sine, cosine)
+    if quadrant == 1.0:
+        return (cosine, -sine)
+    if quadrant == 2.0:
+        return (-sine, -cosine)
+    return (-cosine, sine)
 
 
 def heading_of(dx: float, dy: float) -> float:

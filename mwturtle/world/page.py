@@ -10,6 +10,7 @@ turtles' page poses at the end of every tick): the views read that, never the li
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable
 from typing import Any
@@ -17,7 +18,7 @@ from typing import Any
 from ..errors import LogoError
 from ..recording import Recording
 from ..runtime.scheduler import Scheduler
-from ..views.colors import color_number  # moves to world/colors.py once views settle
+from .colors import color_number
 from .frames import Pose
 from .turtle import PEN_ERASE, Turtle
 
@@ -159,7 +160,7 @@ class Page:
                     k += 1
         ordered = sorted(t for t in cuts if 0.0 <= t <= 1.0)
         pieces = []
-        for t0, t1 in zip(ordered, ordered[1:], strict=False):
+        for t0, t1 in itertools.pairwise(ordered):
             mid_x, mid_y = x0 + (x1 - x0) * (t0 + t1) / 2, y0 + (y1 - y0) * (t0 + t1) / 2
             shift_x = math.floor((mid_x + half_w) / self.width) * self.width
             shift_y = math.floor((mid_y + half_h) / self.height) * self.height
@@ -195,7 +196,8 @@ class Page:
     def set_observer(self, turtle: Turtle | None) -> None:
         """Shows the page from this turtle's point of view (None: the page itself)."""
         self.observer = turtle
-        self.recording.add_event(self.tick, "observer", value=-1 if turtle is None else turtle.index)
+        observer = -1 if turtle is None else turtle.index
+        self.recording.add_event(self.tick, "observer", value=observer)
 
     # --- time ----------------------------------------------------------------------------
 

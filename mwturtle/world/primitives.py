@@ -16,7 +16,7 @@ from ..errors import LogoError
 from ..language.values import FALSE, TRUE, Value, logo_bool
 from ..runtime.primitives import Primitive, doesnt_like, primitive
 from ..runtime.primitives.math import number
-from ..views.colors import color_number  # moves to world/colors.py once views settle
+from .colors import color_number
 from .frames import Pose, heading_of
 from .page import PAGE_MODES
 from .turtle import PEN_DOWN, PEN_ERASE, PEN_UP, Turtle

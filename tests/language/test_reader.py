@@ -60,12 +60,17 @@ def test_positions_are_one_based_lines_and_columns() -> None:
 def test_list_words_are_split_by_spaces_only() -> None:
     (_, literal) = read("print [1 2 [ 3 ] 4 *5 2+3 \"x]")
     assert isinstance(literal, n.ListLiteral)
-    assert literal.value == ("1", "2", ("3",), "4", "*5", "2+3", '"x')
+    assert literal.value == (1, 2, (3,), 4, "*5", "2+3", '"x')
+
+
+def test_list_numbers_keep_their_spelling_unless_it_is_how_logo_prints_them() -> None:
+    (literal,) = read("[1 -3 2.50 007 1e3 0.5]")
+    assert literal.value == (1, -3, "2.50", "007", "1e3", 0.5)
 
 
 def test_lists_may_hold_comments_and_line_breaks() -> None:
     (literal,) = read("[a 1 ; the first\n b 2 ; the second\n]")
-    assert literal.value == ("a", "1", "b", "2")
+    assert literal.value == ("a", 1, "b", 2)
 
 
 @pytest.mark.parametrize(

@@ -34,7 +34,7 @@ def project() -> Project:
         ("repeat 2 [repeat 2 [type repcount] type repcount] print []", "121122\n"),
         ('make "i 0 while [:i < 3] [make "i :i + 1] print :i', "3\n"),
         ('make "i 0 until [:i > 3] [make "i :i + 1] print :i', "4\n"),
-        ("carefully [print 1 / 0] [print errormessage]", "/ can't divide by zero\n"),
+        ("carefully [print 1 / 0] [print errormessage]", "/ doesn't like 0 as input\n"),
         ('make "l [print 5] run :l', "5\n"),
         ('print run [sum 2 3]', "5\n"),
         ('print thing "nosuch2', None),

@@ -12,7 +12,7 @@ from typing import Any
 
 from ...errors import LogoError
 from ...language.treeify import Arity
-from ...language.values import show_form
+from ...language.values import quoted_form
 
 
 @dataclass(frozen=True)
@@ -73,4 +73,4 @@ def doesnt_like(name: str, value: Any) -> LogoError:
     """The error for an input of the wrong kind, worded as Logo does."""
     if value is None:
         return LogoError("custom", text=f"{name} got no input (something didn't output)")
-    return LogoError("doesnt_like", name=name, value=show_form(value))
+    return LogoError("doesnt_like", name=name, value=quoted_form(value))

@@ -6,7 +6,6 @@ run when a list is only known at run time: they compile it then (cached by value
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 from ...errors import LogoError
@@ -24,11 +23,11 @@ def _body(name: str, value: Value) -> tuple:
 
 
 def repeat_count(value: Value) -> int:
-    """Gives how many times `repeat` runs: the input rounded down, at least 0."""
+    """Gives how many times `repeat` runs: a whole number, 0 or more (as UCBLogo)."""
     count = number("repeat", value)
-    if not math.isfinite(count):
+    if (type(count) is float and not count.is_integer()) or count < 0:
         raise doesnt_like("repeat", value)
-    return max(int(count), 0)
+    return int(count)
 
 
 @primitive("run", arity=(1, 1, 1), outputs=None, needs_runtime=True)

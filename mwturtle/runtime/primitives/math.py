@@ -11,7 +11,6 @@ import math
 import random as _random_module
 from typing import Any
 
-from ...errors import LogoError
 from ...language.values import FALSE, TRUE, Value, as_number, equal
 from . import doesnt_like, primitive
 
@@ -93,7 +92,7 @@ def op_div(a: Any, b: Any) -> Any:
     ):
         return _slow("/", a, b)
     if b == 0:
-        raise LogoError("divide_by_zero", name="/")
+        raise doesnt_like("/", b)
     return a / b
 
 
@@ -217,7 +216,7 @@ def quotient(a: Value, b: Value | None = None) -> int | float:
         a, b = 1, a
     x, y = number("quotient", a), number("quotient", b)
     if y == 0:
-        raise LogoError("divide_by_zero", name="quotient")
+        raise doesnt_like("quotient", b)
     return op_div(x, y)
 
 
@@ -226,7 +225,7 @@ def remainder(a: Value, b: Value) -> int | float:
     """remainder a b: what is left of a after dividing by b; its sign is a's."""
     x, y = number("remainder", a), number("remainder", b)
     if y == 0:
-        raise LogoError("divide_by_zero", name="remainder")
+        raise doesnt_like("remainder", b)
     if type(x) is float or type(y) is float:
         return math.fmod(x, y)
     magnitude = abs(x) % abs(y)
@@ -238,7 +237,7 @@ def modulo(a: Value, b: Value) -> int | float:
     """modulo a b: a modulo b; its sign is b's."""
     x, y = number("modulo", a), number("modulo", b)
     if y == 0:
-        raise LogoError("divide_by_zero", name="modulo")
+        raise doesnt_like("modulo", b)
     return x % y
 
 
@@ -288,7 +287,7 @@ def power(a: Value, b: Value) -> int | float:
     if base < 0 and not float(exponent).is_integer():
         raise doesnt_like("power", b)
     if base == 0 and exponent < 0:
-        raise LogoError("divide_by_zero", name="power")
+        raise doesnt_like("power", a)
     try:
         if type(base) is int and type(exponent) is int and exponent >= 0:
             return _fit(base**exponent)

@@ -7,15 +7,28 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from mwturtle.views.colors import FAMILIES, NAMES, color_name, color_number, hex_color, rgb
+from mwturtle.world.colors import FAMILIES, NAMES, color_name, color_number, hex_color, rgb
 
 
 @pytest.mark.parametrize(
     ("name", "number"),
     [
-        ("black", 0), ("white", 9), ("gray", 5), ("red", 15), ("orange", 25), ("brown", 35),
-        ("yellow", 45), ("green", 55), ("lime", 65), ("turquoise", 75), ("cyan", 85),
-        ("sky", 95), ("blue", 105), ("violet", 115), ("magenta", 125), ("pink", 135),
+        ("black", 0),
+        ("white", 9),
+        ("gray", 5),
+        ("red", 15),
+        ("orange", 25),
+        ("brown", 35),
+        ("yellow", 45),
+        ("green", 55),
+        ("lime", 65),
+        ("turquoise", 75),
+        ("cyan", 85),
+        ("sky", 95),
+        ("blue", 105),
+        ("violet", 115),
+        ("magenta", 125),
+        ("pink", 135),
     ],
 )
 def test_names(name: str, number: int) -> None:

@@ -97,10 +97,15 @@ def rgb(color: ColorLike) -> tuple[int, int, int]:
     return (red, green, blue)
 
 
-def hex_color(color: ColorLike) -> str:
-    """Give the colour as ``#rrggbb``, for SVG and HTML."""
-    red, green, blue = rgb(color)
+def rgb_hex(color: tuple[int, int, int]) -> str:
+    """Give RGB bytes as ``#rrggbb``, for SVG and HTML."""
+    red, green, blue = color
     return f"#{red:02x}{green:02x}{blue:02x}"
+
+
+def hex_color(color: ColorLike) -> str:
+    """Give a colour name or number as ``#rrggbb``."""
+    return rgb_hex(rgb(color))
 
 
 def color_name(color: ColorLike) -> str | None:

@@ -1,0 +1,278 @@
+"""Speed of mwturtle against UCBLogo and against plain Python, on three small programs.
+
+Run from the repository root:  python bench/run_bench.py  [--repeats N] [--strict]
+
+For each program we take the best of N runs (default 3) of
+
+* mwturtle: ``Project().run(...)`` timed with ``time.perf_counter``; the procedure definitions
+  and input data are given to a fresh project first, untimed, then the call is timed;
+* UCBLogo: the same Logo text, timed inside one UCBLogo process by
+  ``tests/ucblogo_oracle.time_ucblogo`` (definitions and data loaded untimed; the clock
+  overhead, measured on an empty program in the same process, subtracted; start-up of
+  UCBLogo and of its X server never counted);
+* Python: the same algorithm written directly in Python.
+
+All three must print the same text. The target is mwturtle at most 0.5x UCBLogo's time on
+each program; ``--strict`` makes a missed target exit with status 1 (a wrong output always
+does). This is a benchmark, not a test: nothing here runs under pytest.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+import traceback
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))
+
+from ucblogo_oracle import time_ucblogo  # noqa: E402 -- needs the sys.path entries above
+
+TARGET = 0.5  # mwturtle may take at most this fraction of UCBLogo's time
+QSORT_SIZE = 1200
+
+
+def pseudo_random_numbers(count: int, seed: int = 12345) -> list[int]:
+    """A fixed list of numbers in 0..9999 (a linear congruential generator)."""
+    numbers = []
+    state = seed
+    for _ in range(count):
+        state = (state * 1103515245 + 12345) % 2**31
+        numbers.append(state % 10000)
+    return numbers
+
+
+DATA = pseudo_random_numbers(QSORT_SIZE)
+
+
+# --------------------------------------------------------------------------------------------
+# The programs: Logo definitions (untimed), Logo setup (untimed), the timed Logo line, and
+# the same algorithm in Python, which returns the text the Logo program prints.
+
+FIB_DEFINITIONS = """\
+to fib :n
+if :n < 2 [output :n]
+output (fib :n - 1) + (fib :n - 2)
+end
+"""
+
+QSORT_DEFINITIONS = """\
+to qsort :l
+if empty? :l [output []]
+output partition first :l butfirst :l
+end
+to partition :p :r
+output sentence qsort smaller :p :r fput :p qsort notsmaller :p :r
+end
+to smaller :p :l
+if empty? :l [output []]
+if (first :l) < :p [output fput first :l smaller :p butfirst :l]
+output smaller :p butfirst :l
+end
+to notsmaller :p :l
+if empty? :l [output []]
+if (first :l) < :p [output notsmaller :p butfirst :l]
+output fput first :l notsmaller :p butfirst :l
+end
+"""
+
+
+def python_fib() -> str:
+    def fib(n: int) -> int:
+        if n < 2:
+            return n
+        return fib(n - 1) + fib(n - 2)
+
+    return f"{fib(21)}\n"
+
+
+def python_repeat() -> str:
+    s = 0
+    for repcount in range(1, 60001):
+        s = s + repcount
+    return f"{s}\n"
+
+
+def python_qsort() -> str:
+    def qsort(items: list[int]) -> list[int]:
+        if not items:
+            return []
+        pivot, rest = items[0], items[1:]
+        smaller = [x for x in rest if x < pivot]
+        not_smaller = [x for x in rest if not x < pivot]
+        return [*qsort(smaller), pivot, *qsort(not_smaller)]
+
+    return "[" + " ".join(str(x) for x in qsort(DATA)) + "]\n"
+
+
+@dataclass(frozen=True)
+class Program:
+    name: str
+    definitions: str
+    setup: str
+    timed: str
+    python: Callable[[], str]
+
+
+PROGRAMS = [
+    Program("fib 21 (recursion)", FIB_DEFINITIONS, "", "print fib 21", python_fib),
+    Program(
+        "repeat 60000 + make",
+        "",
+        "",
+        'make "s 0 repeat 60000 [make "s :s + repcount] print :s',
+        python_repeat,
+    ),
+    Program(
+        f"quicksort {QSORT_SIZE} (lists)",
+        QSORT_DEFINITIONS,
+        'make "data [' + " ".join(str(x) for x in DATA) + "]",
+        "show qsort :data",
+        python_qsort,
+    ),
+]
+
+
+# --------------------------------------------------------------------------------------------
+# Timing
+
+
+@dataclass
+class Result:
+    seconds: float | None = None
+    output: str | None = None
+    error: str | None = None
+
+
+def best_of(repeats: int, run: Callable[[], tuple[float, str]]) -> Result:
+    best: float | None = None
+    output: str | None = None
+    for _ in range(repeats):
+        seconds, text = run()
+        if output is not None and text != output:
+            return Result(error="different output on different runs")
+        output = text
+        best = seconds if best is None else min(best, seconds)
+    return Result(seconds=best, output=output)
+
+
+def time_mwturtle(program: Program, repeats: int) -> Result:
+    try:
+        from mwturtle import Project  # noqa: PLC0415 -- reported, not fatal, when missing
+    except ImportError as exc:
+        return Result(error=f"import failed: {exc}")
+
+    def once() -> tuple[float, str]:
+        project = Project()
+        if program.definitions or program.setup:
+            project.run(program.definitions + program.setup)
+        start = time.perf_counter()
+        text = project.run(program.timed)
+        return time.perf_counter() - start, text
+
+    try:
+        return best_of(repeats, once)
+    except Exception as exc:
+        traceback.print_exc()
+        return Result(error=f"{type(exc).__name__}: {exc}"[:80])
+
+
+def time_python(program: Program, repeats: int) -> Result:
+    def once() -> tuple[float, str]:
+        start = time.perf_counter()
+        text = program.python()
+        return time.perf_counter() - start, text
+
+    return best_of(repeats, once)
+
+
+def time_ucb(program: Program, repeats: int) -> Result:
+    try:
+        timing = time_ucblogo(
+            program.definitions + program.timed, setup=program.setup, repeats=repeats
+        )
+    except Exception as exc:
+        return Result(error=f"{type(exc).__name__}: {exc}"[:80])
+    return Result(seconds=timing.seconds, output=timing.output)
+
+
+def fmt_seconds(result: Result) -> str:
+    if result.seconds is None:
+        return "error"
+    if result.seconds < 0.001:
+        return f"{result.seconds * 1e6:.0f} us"
+    return f"{result.seconds * 1e3:.1f} ms"
+
+
+def ratio(a: Result, b: Result) -> float | None:
+    if a.seconds is None or b.seconds is None or b.seconds <= 0:
+        return None
+    return a.seconds / b.seconds
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--repeats", type=int, default=3, help="best of N runs (default 3)")
+    parser.add_argument(
+        "--strict", action="store_true", help="exit 1 when mwturtle misses the 0.5x target"
+    )
+    args = parser.parse_args(argv)
+
+    rows = []
+    problems: list[str] = []
+    missed = False
+    for program in PROGRAMS:
+        mw = time_mwturtle(program, args.repeats)
+        ucb = time_ucb(program, args.repeats)
+        py = time_python(program, args.repeats)
+        for label, result in (("mwturtle", mw), ("UCBLogo", ucb), ("Python", py)):
+            if result.error:
+                problems.append(f"{program.name}: {label} failed: {result.error}")
+        outputs = {
+            label: r.output for label, r in (("mwturtle", mw), ("UCBLogo", ucb), ("Python", py))
+            if r.output is not None
+        }
+        if len(set(outputs.values())) > 1:
+            shown = ", ".join(f"{k}={v[:60]!r}" for k, v in outputs.items())
+            problems.append(f"{program.name}: outputs differ: {shown}")
+        vs_ucb, vs_py = ratio(mw, ucb), ratio(mw, py)
+        met = vs_ucb is not None and vs_ucb <= TARGET
+        missed = missed or not met
+        rows.append(
+            [
+                program.name,
+                fmt_seconds(mw),
+                fmt_seconds(ucb),
+                fmt_seconds(py),
+                "-" if vs_ucb is None else f"{vs_ucb:.2f}x",
+                "-" if vs_py is None else f"{vs_py:.1f}x",
+                "yes" if met else "NO",
+            ]
+        )
+
+    header = ["program", "mwturtle", "UCBLogo", "Python", "mw/UCB", "mw/Py", f"<={TARGET}x UCB"]
+    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
+
+    def line(cells: list[str]) -> str:
+        cells_text = (f"{cell:<{width}}" for cell, width in zip(cells, widths, strict=True))
+        return "  ".join(cells_text).rstrip()
+
+    print(f"best of {args.repeats}; UCBLogo net of start-up and clock overhead")
+    print(line(header))
+    print(line(["-" * w for w in widths]))
+    for row in rows:
+        print(line(row))
+    for problem in problems:
+        print("PROBLEM:", problem)
+    if any("outputs differ" in p or "failed" in p for p in problems):
+        return 1
+    return 1 if (args.strict and missed) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

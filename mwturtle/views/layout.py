@@ -1,0 +1,210 @@
+"""The geometry the static renderers share: the viewport, trail strokes, turtle triangles.
+
+PNG and SVG draw the same picture because both take it from here, in image pixels (origin at
+the top left, y down).
+
+* **Viewport.** Without `fit`, the page fills the image: the origin at its centre, one page
+  unit = min(width / page width, height / page height) pixels. With `fit`, everything drawn
+  (trails and turtles) is scaled and centred into the image, with a margin.
+* **Trails** are grouped by colour and width, groups in the order their first segment was
+  drawn, and joined into polylines where one segment starts where the previous one of the same
+  turtle ended. Widths are page units (pixels at scale 1), never thinner than one pixel.
+* **Turtles** are isosceles triangles pointing along the heading, `TURTLE_HEIGHT` page units
+  tall at size 1 (three quarters as wide), centred on the turtle's position (their centroid is
+  the position), never less than `MIN_TURTLE_PIXELS` tall; filled with the turtle's colour and
+  outlined in a darker shade of it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..recording import Frame, Segments
+from ..world.colors import ColorLike, rgb
+from ..world.frames import points_to_parent
+from .observer import Scene
+
+TURTLE_HEIGHT = 16.0  # page units at size 1: tip to base
+TURTLE_WIDTH = 0.75  # base width, as a fraction of the height
+MIN_TURTLE_PIXELS = 6.0
+MIN_LINE_PIXELS = 1.0
+OUTLINE_SHADE = 0.4  # the outline is the fill colour times this
+MIN_FIT_SPAN = 2 * TURTLE_HEIGHT  # page units: a lone dot is not blown up to fill the image
+FIT_MARGIN = 0.05  # of the image's smaller side, on every side
+
+RGB = tuple[int, int, int]
+
+
+@dataclass(frozen=True)
+class Viewport:
+    """The map from observer coordinates to image pixels.
+
+    `pixel` is the size of one output pixel in this viewport's pixels: 1, or the
+    supersampling factor when a renderer draws large and shrinks.
+    """
+
+    width: int
+    height: int
+    scale: float
+    center_x: float = 0.0
+    center_y: float = 0.0
+    pixel: float = 1.0
+
+    def to_pixels(self, x: ArrayLike, y: ArrayLike) -> tuple[NDArray, NDArray]:
+        """Give the pixel coordinates of observer points."""
+        px = self.width / 2 + (np.asarray(x, dtype=np.float64) - self.center_x) * self.scale
+        py = self.height / 2 - (np.asarray(y, dtype=np.float64) - self.center_y) * self.scale
+        return px, py
+
+    def scaled(self, factor: int) -> Viewport:
+        """Give the same view on an image `factor` times larger each way."""
+        return Viewport(
+            self.width * factor,
+            self.height * factor,
+            self.scale * factor,
+            self.center_x,
+            self.center_y,
+            self.pixel * factor,
+        )
+
+
+def page_viewport(page_width: float, page_height: float, width: int, height: int) -> Viewport:
+    """Give the viewport that shows the whole page, origin at the centre."""
+    return Viewport(width, height, min(width / page_width, height / page_height))
+
+
+def _turtle_heights(turtles: Frame) -> NDArray:
+    return TURTLE_HEIGHT * np.asarray(turtles.size, dtype=np.float64)
+
+
+def _drawn_turtles(turtles: Frame) -> NDArray[np.bool_]:
+    return np.asarray(turtles.visible, dtype=bool) & (np.asarray(turtles.size) > 0)
+
+
+def fit_viewport(scene: Scene, width: int, height: int) -> Viewport | None:
+    """Give the viewport that fits everything drawn into the image, or None if nothing is."""
+    segments, turtles = scene.segments, scene.turtles
+    shown = _drawn_turtles(turtles)
+    reach = _turtle_heights(turtles)[shown] * 2 / 3  # centroid to tip
+    xs = np.concatenate(
+        [segments.x0, segments.x1, turtles.x[shown] - reach, turtles.x[shown] + reach]
+    )
+    ys = np.concatenate(
+        [segments.y0, segments.y1, turtles.y[shown] - reach, turtles.y[shown] + reach]
+    )
+    if not len(xs):
+        return None
+    low_x, high_x, low_y, high_y = xs.min(), xs.max(), ys.min(), ys.max()
+    margin = FIT_MARGIN * min(width, height)
+    span_x = max(float(high_x - low_x), MIN_FIT_SPAN)
+    span_y = max(float(high_y - low_y), MIN_FIT_SPAN)
+    scale = min((width - 2 * margin) / span_x, (height - 2 * margin) / span_y)
+    return Viewport(width, height, scale, float(low_x + high_x) / 2, float(low_y + high_y) / 2)
+
+
+def viewport_for(
+    scene: Scene, page_width: float, page_height: float, width: int, height: int, *, fit: bool
+) -> Viewport:
+    """Give the fitted viewport if asked for and something is drawn, else the page's."""
+    fitted = fit_viewport(scene, width, height) if fit else None
+    if fitted is None:
+        return page_viewport(page_width, page_height, width, height)
+    return fitted
+
+
+def background_rgb(background: ColorLike | RGB) -> RGB:
+    """Give the background as RGB bytes: a colour name or number, or an (r, g, b) triple."""
+    if isinstance(background, tuple):
+        red, green, blue = (min(255, max(0, int(channel))) for channel in background)
+        return (red, green, blue)
+    return rgb(background)
+
+
+@dataclass(frozen=True)
+class Stroke:
+    """Trail polylines of one colour and width, in pixels (each an (n, 2) array, n >= 2)."""
+
+    color: float
+    rgb: RGB
+    width: float
+    polylines: list[NDArray[np.float64]]
+
+
+def trail_strokes(segments: Segments, viewport: Viewport) -> list[Stroke]:
+    """Give the trail as strokes, grouped by colour and width, joined into polylines."""
+    count = len(segments)
+    if not count:
+        return []
+    keys = np.stack([segments.color, segments.width], axis=1)
+    unique, first, group = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    group = group.reshape(-1)
+    # Rank groups by their first segment, so earlier colours lie under later ones.
+    rank = np.empty(len(first), dtype=np.int64)
+    rank[np.argsort(first)] = np.arange(len(first))
+    order = np.lexsort((np.arange(count), segments.turtle, rank[group]))
+    x0, y0 = viewport.to_pixels(np.asarray(segments.x0)[order], np.asarray(segments.y0)[order])
+    x1, y1 = viewport.to_pixels(np.asarray(segments.x1)[order], np.asarray(segments.y1)[order])
+    sorted_group = group[order]
+    turtle = np.asarray(segments.turtle)[order]
+    # A polyline breaks where the group or turtle changes, or the pen lifted in between.
+    breaks = np.ones(count, dtype=bool)
+    breaks[1:] = (
+        (sorted_group[1:] != sorted_group[:-1])
+        | (turtle[1:] != turtle[:-1])
+        | (x0[1:] != x1[:-1])
+        | (y0[1:] != y1[:-1])
+    )
+    starts = np.flatnonzero(breaks)
+    # Each polyline's points: its first start point, then the end point of every segment.
+    points = np.empty((count + len(starts), 2))
+    end_slots = np.arange(count) + np.cumsum(breaks)
+    points[end_slots] = np.stack([x1, y1], axis=1)
+    points[starts + np.arange(len(starts))] = np.stack([x0[starts], y0[starts]], axis=1)
+    polylines = np.split(points, (starts + np.arange(len(starts)))[1:])
+    strokes: dict[int, Stroke] = {}  # sorted by group, so each group is one run
+    for index, polyline in zip(starts, polylines, strict=True):
+        key = int(sorted_group[index])
+        if key not in strokes:
+            color, width = (float(value) for value in unique[key])
+            pixels = max(width * viewport.scale, MIN_LINE_PIXELS * viewport.pixel)
+            strokes[key] = Stroke(color, rgb(color), pixels, [])
+        strokes[key].polylines.append(polyline)
+    return list(strokes.values())
+
+
+@dataclass(frozen=True)
+class TurtleShape:
+    """One turtle's triangle in pixels: tip, then the two base corners."""
+
+    turtle: int
+    points: NDArray[np.float64]
+    fill: RGB
+    outline: RGB
+
+
+def turtle_shapes(turtles: Frame, viewport: Viewport) -> list[TurtleShape]:
+    """Give the triangles of the visible turtles, in turtle order."""
+    shown = np.flatnonzero(_drawn_turtles(turtles))
+    heights = np.maximum(
+        _turtle_heights(turtles) * viewport.scale, MIN_TURTLE_PIXELS * viewport.pixel
+    )
+    shapes = []
+    for row in shown[np.argsort(turtles.turtle[shown], kind="stable")]:
+        height = float(heights[row])
+        half_width = height * TURTLE_WIDTH / 2
+        # Tip and base corners as (right, ahead) offsets in pixels, centroid at the position.
+        right = np.array([0.0, -half_width, half_width])
+        ahead = np.array([2 * height / 3, -height / 3, -height / 3])
+        dx, dy = points_to_parent(right, ahead, 0.0, 0.0, float(turtles.heading[row]))
+        center_x, center_y = viewport.to_pixels(turtles.x[row], turtles.y[row])
+        px, py = center_x + dx, center_y - dy  # pixel rows grow downwards
+        fill = rgb(float(turtles.color[row]))
+        red, green, blue = (round(channel * OUTLINE_SHADE) for channel in fill)
+        outline = (red, green, blue)
+        shapes.append(
+            TurtleShape(int(turtles.turtle[row]), np.stack([px, py], axis=1), fill, outline)
+        )
+    return shapes

@@ -1,0 +1,75 @@
+"""The observer transform: the page as one turtle sees it (Logo's `transfix`).
+
+Every pose and trail point that belongs to tick t is mapped through the inverse of the
+observer's page pose at tick t, so the observer sits at the origin heading up. A segment's end
+point belongs to the tick it was drawn in and its start point to `start_tick`, the tick at
+which the turtle stood there: so the observer's own trail collapses to the origin, and a turtle
+carried rigidly with the observer stands still, trail and all. The mapping only reads data of
+past ticks, so what a view has drawn never changes as the recording grows.
+
+Within one tick the observer is known only at the tick's end: chords drawn in the middle of a
+tick (an arc swept by a turning parent) are mapped through that end pose. Where the observer
+has no pose (before it was created, after it went), it stands where it was first or last seen.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ..recording import Frame, Recording, Segments
+from ..world.frames import headings_to_local, points_to_local
+
+
+@dataclass(frozen=True)
+class Scene:
+    """What a view draws at one tick, in the observer's coordinates.
+
+    `segments` is the trail visible at `tick` and `turtles` the state of the live turtles;
+    both have their coordinates (and headings) mapped into the observer's frame.
+    """
+
+    tick: int
+    observer: int | None
+    segments: Segments
+    turtles: Frame
+
+
+def _checked_observer(recording: Recording, observer: int | None) -> int | None:
+    if observer is not None and not 0 <= observer < len(recording.turtle_names):
+        raise ValueError(f"no turtle with index {observer} to observe from")
+    return observer
+
+
+def observed_segments(recording: Recording, segments: Segments, observer: int | None) -> Segments:
+    """Give `segments` (from `recording`) mapped into the observer's frame; None: the page."""
+    if _checked_observer(recording, observer) is None or not len(segments):
+        return segments
+    starts = recording.pose_track(observer, segments.start_tick)
+    ends = recording.pose_track(observer, segments.tick)
+    if starts is None or ends is None:  # the observer never appeared in a frame
+        return segments
+    x0, y0 = points_to_local(segments.x0, segments.y0, *starts)
+    x1, y1 = points_to_local(segments.x1, segments.y1, *ends)
+    return replace(segments, x0=x0, y0=y0, x1=x1, y1=y1)
+
+
+def observed_frame(recording: Recording, frame: Frame, observer: int | None, tick: int) -> Frame:
+    """Give `frame`, the turtles' state at `tick`, mapped into the observer's frame."""
+    if _checked_observer(recording, observer) is None or not len(frame):
+        return frame
+    pose = recording.pose_track(observer, np.array([tick]))
+    if pose is None:
+        return frame
+    x, y, heading = (value[0] for value in pose)
+    local_x, local_y = points_to_local(frame.x, frame.y, x, y, heading)
+    return replace(frame, x=local_x, y=local_y, heading=headings_to_local(frame.heading, heading))
+
+
+def observe(recording: Recording, tick: int | None = None, observer: int | None = None) -> Scene:
+    """Give what a view shows at `tick` (default: the last) from `observer` (None: the page)."""
+    tick = recording.last_tick if tick is None else tick
+    segments = observed_segments(recording, recording.visible_segments(tick), observer)
+    turtles = observed_frame(recording, recording.frame_at(tick), observer, tick)
+    return Scene(tick=tick, observer=observer, segments=segments, turtles=turtles)

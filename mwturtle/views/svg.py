@@ -1,0 +1,78 @@
+"""SVG of a recording at one tick: the same geometry as the PNG (`layout`), as vectors.
+
+One `<path>` per trail colour and width (its polylines as subpaths), in a `<g>` for trails;
+one `<polygon>` per visible turtle, titled with its name, in a `<g>` for turtles.
+"""
+
+from __future__ import annotations
+
+from xml.sax.saxutils import escape
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..recording import Recording
+from ..world.colors import ColorLike, rgb_hex
+from .layout import RGB, background_rgb, trail_strokes, turtle_shapes, viewport_for
+from .observer import observe
+
+DECIMALS = 2  # a hundredth of a pixel is finer than any screen
+
+
+def _numbers(values: NDArray) -> list[str]:
+    # Adding 0.0 turns the -0.0 that rounding leaves into 0.0.
+    rounded = np.round(np.asarray(values, dtype=np.float64), DECIMALS) + 0.0
+    return [f"{value:.{DECIMALS}f}".rstrip("0").rstrip(".") for value in rounded.tolist()]
+
+
+def _points(polyline: NDArray) -> list[str]:
+    """Give 'x y' pairs for each point of an (n, 2) array."""
+    xs, ys = _numbers(polyline[:, 0]), _numbers(polyline[:, 1])
+    return [f"{x} {y}" for x, y in zip(xs, ys, strict=True)]
+
+
+def render_svg(
+    recording: Recording,
+    tick: int | None = None,
+    observer: int | None = None,
+    *,
+    width: int = 640,
+    height: int = 480,
+    fit: bool = False,
+    background: ColorLike | RGB = "white",
+) -> str:
+    """Give the SVG document of the view at `tick` (default: the last) from `observer`
+    (None: the page); the options are those of `render_png`."""
+    if width < 1 or height < 1:
+        raise ValueError(f"image size {width}x{height} is empty")
+    scene = observe(recording, tick, observer)
+    viewport = viewport_for(
+        scene, recording.page_width, recording.page_height, width, height, fit=fit
+    )
+    lines = [
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+        f'viewBox="0 0 {width} {height}">',
+        f'<rect width="{width}" height="{height}" fill="{rgb_hex(background_rgb(background))}"/>',
+        '<g class="trails" fill="none" stroke-linecap="round" stroke-linejoin="round">',
+    ]
+    for stroke in trail_strokes(scene.segments, viewport):
+        path = " ".join(
+            f"M{points[0]}L{' '.join(points[1:])}" for points in map(_points, stroke.polylines)
+        )
+        stroke_width = _numbers(np.array([stroke.width]))[0]
+        lines.append(
+            f'<path stroke="{rgb_hex(stroke.rgb)}" stroke-width="{stroke_width}" d="{path}"/>'
+        )
+    lines.append("</g>")
+    lines.append('<g class="turtles" stroke-width="1" stroke-linejoin="round">')
+    names = recording.turtle_names
+    for shape in turtle_shapes(scene.turtles, viewport):
+        points = " ".join(_points(shape.points))
+        lines.append(
+            f'<polygon points="{points}" fill="{rgb_hex(shape.fill)}" '
+            f'stroke="{rgb_hex(shape.outline)}"><title>{escape(names[shape.turtle])}</title>'
+            "</polygon>"
+        )
+    lines.append("</g>")
+    lines.append("</svg>")
+    return "\n".join(lines) + "\n"
