@@ -21,14 +21,15 @@ EXAMPLES = Path(__file__).parents[1] / "examples"
 
 
 def mwturtle_rate(example: str, ticks: int) -> tuple[float, float]:
-    """Ticks per second running the example for `ticks` ticks, and recording bytes a tick."""
+    """Ticks per second running the example for `ticks` ticks, and bytes a tick of the
+    recording as it is sent to the browser (`to_bytes`)."""
     project = Project()
     project.run((EXAMPLES / example).read_text(encoding="utf-8"))
     start = time.perf_counter()
     project.run("", ticks=ticks)
     recording = project.page.recording  # reading it writes out what is buffered
     elapsed = time.perf_counter() - start
-    return ticks / elapsed, recording.nbytes / ticks
+    return ticks / elapsed, len(recording.to_bytes()) / ticks
 
 
 def plain_python_pursuit_rate(ticks: int) -> float:

@@ -314,6 +314,86 @@ class Recording:
         self._remember_latest_frame(row["turtle"], row["x"], row["y"])
         return True
 
+    def add_ticks(self, segments: dict[str, ArrayLike], frames: dict[str, ArrayLike]) -> None:
+        """Record many ticks at once, as a live page writes them out: `segments` holds the
+        segment columns with a `tick` and a `start_tick` for each; `frames` holds a `tick`
+        per row plus the frame-row columns, one frame per distinct tick, ticks rising.
+
+        The same records as the one-tick calls give, for a fraction of their cost; when the
+        memory bound is near, it falls back to them so the bound is kept exactly.
+        """
+        segment_columns = {name: np.asarray(values) for name, values in segments.items()}
+        frame_columns = {name: np.asarray(values) for name, values in frames.items()}
+        segment_count = len(segment_columns["tick"]) if segment_columns else 0
+        row_count = len(frame_columns["tick"]) if frame_columns else 0
+        room = (
+            self._segments.length + segment_count <= self.max_segments
+            and self._rows.length + row_count <= self.max_frame_rows
+        )
+        if not room:
+            self._add_ticks_one_by_one(segment_columns, frame_columns)
+            return
+        ticks = [column["tick"] for column in (segment_columns, frame_columns) if len(column)]
+        if not ticks:
+            return
+        last = max(int(column.max()) for column in ticks)
+        first = min(int(column.min()) for column in ticks)
+        self._checked_tick(first)
+        self._checked_tick(last)
+        if segment_count:
+            values = np.stack([segment_columns[name] for name in ("x0", "y0", "x1", "y1")])
+            if not np.all(np.isfinite(values)):
+                raise ValueError("segments with non-finite values")
+            self._checked_turtles(segment_columns["turtle"])
+            self._segments.extend(segment_count, segment_columns)
+        if row_count:
+            frame_ticks = frame_columns["tick"]
+            self._checked_turtles(frame_columns["turtle"])
+            boundaries = np.flatnonzero(np.diff(frame_ticks)) + 1
+            starts = np.concatenate(([0], boundaries))
+            base = self._dropped_rows + self._rows.length
+            self._frames.extend(
+                len(starts), {"tick": frame_ticks[starts], "start": base + starts}
+            )
+            headings = np.mod(frame_columns["heading"].astype(np.float64), 360.0).astype(
+                np.float32
+            )
+            frame_columns["heading"] = np.where(headings >= 360.0, np.float32(0), headings)
+            frame_columns["visible"] = frame_columns["visible"].astype(np.uint8)
+            self._rows.extend(row_count, frame_columns)
+            tail = slice(int(starts[-1]), row_count)
+            self._remember_latest_frame(
+                frame_columns["turtle"][tail].astype(np.int64),
+                frame_columns["x"][tail].astype(np.float32),
+                frame_columns["y"][tail].astype(np.float32),
+            )
+        self._last_tick = max(self._last_tick, last)
+
+    def _add_ticks_one_by_one(
+        self, segments: dict[str, NDArray], frames: dict[str, NDArray]
+    ) -> None:
+        segment_ticks = segments["tick"] if segments else np.empty(0, np.int64)
+        frame_ticks = frames["tick"] if frames else np.empty(0, np.int64)
+        for tick in np.unique(np.concatenate((segment_ticks, frame_ticks))):
+            chosen = segment_ticks == tick
+            if chosen.any():
+                self.add_segments(
+                    int(tick),
+                    *(segments[name][chosen] for name in ("turtle", "x0", "y0", "x1", "y1")),
+                    segments["color"][chosen],
+                    segments["width"][chosen],
+                    start_tick=segments["start_tick"][chosen],
+                )
+            rows = frame_ticks == tick
+            if rows.any():
+                self.add_frame(
+                    int(tick),
+                    *(frames[name][rows] for name in ("turtle", "x", "y", "heading")),
+                    frames["visible"][rows],
+                    frames["size"][rows],
+                    frames["color"][rows],
+                )
+
     def _remember_latest_frame(
         self, turtles: NDArray, x: NDArray, y: NDArray, first_row: int = 0
     ) -> None:

@@ -15,12 +15,17 @@ import math
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+
 from ..errors import LogoError
 from ..recording import Recording
 from ..runtime.scheduler import Scheduler
 from .colors import color_number
 from .frames import Pose
 from .turtle import PEN_ERASE, Turtle
+
+# Rows held before they are written out to the recording in one go.
+FLUSH_ROWS = 50_000
 
 # A carried pen's arc is drawn as chords of this many degrees at most: at 300 px from the
 # centre of the turn a chord then strays less than 0.05 px from the true arc.
@@ -51,14 +56,26 @@ class Page:
         self.background = WHITE
         self.observer: Turtle | None = None
         self.scheduler = Scheduler(runtime)
-        self.recording = Recording(page_width=width, page_height=height)
+        self._recording = Recording(page_width=width, page_height=height)
         # The dynamics step of a tick (mass, velocity, field), set by the world.
         self.dynamics: Callable[[Page], None] | None = None
-        self._segments: list[tuple[int, float, float, float, float, float, float]] = []
+        # What the ticks drew and left, held here and written out in bulk (`flush`): one
+        # numpy append per many ticks instead of several per tick.
+        self._segments: list[tuple[int, int, int, float, float, float, float, float, float]] = []
+        self._frames: list[tuple[int, int, float, float, float, bool, float, float]] = []
+        self._last_state: tuple | None = None
+        self._frame_tick = -1
+        self._frame_positions: dict[int, tuple[float, float]] = {}
         self._frame_dirty = True
 
     def __repr__(self) -> str:
         return f"Page({self.name!r}, tick={self.tick}, turtles={list(self.turtles)})"
+
+    @property
+    def recording(self) -> Recording:
+        """The page's recording, everything up to now written out."""
+        self.flush()
+        return self._recording
 
     # --- turtles -------------------------------------------------------------------------
 
@@ -70,7 +87,8 @@ class Page:
             color = color_number(name)
         except ValueError:
             color = TURTLE_COLORS[len(self.turtles) % len(TURTLE_COLORS)]
-        index = self.recording.add_turtle(name, tick=self.tick)
+        self.flush()
+        index = self._recording.add_turtle(name, tick=self.tick)
         turtle = Turtle(name=name, index=index, color=color)
         self.turtles[name] = turtle
         self._frame_dirty = True
@@ -91,7 +109,8 @@ class Page:
         if self.observer is turtle:
             self.set_observer(None)
         del self.turtles[turtle.name]
-        self.recording.remove_turtle(turtle.index, tick=self.tick)
+        self.flush()
+        self._recording.remove_turtle(turtle.index, tick=self.tick)
         self._frame_dirty = True
 
     # --- motion and pens -----------------------------------------------------------------
@@ -136,13 +155,20 @@ class Page:
         if start == end:
             return
         color = self.background if turtle.pen == PEN_ERASE else turtle.color
-        if self.mode == "wrap" and turtle.carrier is None:
-            for piece_start, piece_end in self._wrapped_pieces(start, end):
-                self._segments.append(
-                    (turtle.index, *piece_start, *piece_end, color, turtle.pen_size)
-                )
-            return
-        self._segments.append((turtle.index, *start, *end, color, turtle.pen_size))
+        tick = self.tick
+        # A move that starts where the last tick left the turtle began with this tick: its
+        # start belongs to that tick (the observer transform maps it with that tick's pose).
+        continues = self._frame_tick < tick and self._frame_positions.get(turtle.index) == start
+        start_tick = tick - 1 if continues else tick
+        pieces = (
+            self._wrapped_pieces(start, end)
+            if self.mode == "wrap" and turtle.carrier is None
+            else ((start, end),)
+        )
+        for piece_start, piece_end in pieces:
+            self._segments.append(
+                (tick, start_tick, turtle.index, *piece_start, *piece_end, color, turtle.pen_size)
+            )
 
     def _wrapped_pieces(
         self, start: tuple[float, float], end: tuple[float, float]
@@ -190,14 +216,15 @@ class Page:
 
     def clean(self) -> None:
         """Erases the drawing (turtles stay)."""
-        self._flush_segments()
-        self.recording.add_event(self.tick, "clean")
+        self.flush()
+        self._recording.add_event(self.tick, "clean")
 
     def set_observer(self, turtle: Turtle | None) -> None:
         """Shows the page from this turtle's point of view (None: the page itself)."""
         self.observer = turtle
         observer = -1 if turtle is None else turtle.index
-        self.recording.add_event(self.tick, "observer", value=observer)
+        self.flush()
+        self._recording.add_event(self.tick, "observer", value=observer)
 
     # --- time ----------------------------------------------------------------------------
 
@@ -215,27 +242,40 @@ class Page:
                 self.record()
 
     def record(self) -> None:
-        """Writes the segments drawn so far and the turtles' state at the current tick."""
-        self._flush_segments()
+        """Notes the turtles' state at the current tick (written out with the next flush);
+        a state equal to the last one noted is not noted again."""
         if not self._frame_dirty:
             return
         self._frame_dirty = False
-        turtles = list(self.turtles.values())
-        poses = [turtle.page_pose() for turtle in turtles]
-        self.recording.add_frame(
-            self.tick,
-            [turtle.index for turtle in turtles],
-            [pose.x for pose in poses],
-            [pose.y for pose in poses],
-            [pose.heading for pose in poses],
-            [turtle.visible for turtle in turtles],
-            [turtle.size for turtle in turtles],
-            [turtle.color for turtle in turtles],
-        )
-
-    def _flush_segments(self) -> None:
-        if not self._segments:
+        state = []
+        for turtle in self.turtles.values():
+            pose = turtle.page_pose()
+            state.append(
+                (turtle.index, pose.x, pose.y, pose.heading, turtle.visible, turtle.size,
+                 turtle.color)
+            )
+        state_tuple = tuple(state)
+        if state_tuple == self._last_state and self._frame_tick >= 0:
             return
-        columns = list(zip(*self._segments, strict=True))
+        self._last_state = state_tuple
+        tick = self.tick
+        self._frames.extend((tick, *row) for row in state)
+        self._frame_tick = tick
+        self._frame_positions = {row[0]: (row[1], row[2]) for row in state}
+        if len(self._frames) + len(self._segments) > FLUSH_ROWS:
+            self.flush()
+
+    def flush(self) -> None:
+        """Writes what the page holds into its recording, in one bulk append."""
+        if not self._segments and not self._frames:
+            return
+        segment_names = ("tick", "start_tick", "turtle", "x0", "y0", "x1", "y1", "color", "width")
+        frame_names = ("tick", "turtle", "x", "y", "heading", "visible", "size", "color")
+        segments = dict(zip(segment_names, zip(*self._segments, strict=True), strict=True))
+        frames = dict(zip(frame_names, zip(*self._frames, strict=True), strict=True))
         self._segments.clear()
-        self.recording.add_segments(self.tick, *columns)
+        self._frames.clear()
+        self._recording.add_ticks(
+            {name: np.asarray(values) for name, values in segments.items()},
+            {name: np.asarray(values) for name, values in frames.items()},
+        )
