@@ -271,11 +271,15 @@ class Page:
             return
         segment_names = ("tick", "start_tick", "turtle", "x0", "y0", "x1", "y1", "color", "width")
         frame_names = ("tick", "turtle", "x", "y", "heading", "visible", "size", "color")
-        segments = dict(zip(segment_names, zip(*self._segments, strict=True), strict=True))
-        frames = dict(zip(frame_names, zip(*self._frames, strict=True), strict=True))
+        segments = _columns(segment_names, self._segments)
+        frames = _columns(frame_names, self._frames)
         self._segments.clear()
         self._frames.clear()
-        self._recording.add_ticks(
-            {name: np.asarray(values) for name, values in segments.items()},
-            {name: np.asarray(values) for name, values in frames.items()},
-        )
+        self._recording.add_ticks(segments, frames)
+
+
+def _columns(names: tuple[str, ...], rows: list[tuple]) -> dict[str, np.ndarray]:
+    """Gives rows of values as named numpy columns (none at all for no rows)."""
+    if not rows:
+        return {}
+    return {name: np.asarray(values) for name, values in zip(names, zip(*rows), strict=True)}

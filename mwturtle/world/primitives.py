@@ -410,8 +410,8 @@ def clean(runtime: Any) -> None:
 @world_primitive("cg", "cleargraphics", arity=(0, 0, 0), outputs=False)
 def cg(runtime: Any) -> None:
     """cg: erase the drawing and send the current turtle home."""
+    home(runtime)  # first, so that the way home is erased too
     runtime.world.page.clean()
-    home(runtime)
 
 
 @world_primitive("newpage", arity=(1, 1, 1), outputs=False)

@@ -83,10 +83,12 @@ class Turtle:
         carrier.passengers.append(self)
 
     def unstick(self) -> None:
-        """Puts this turtle's plane back on the page where it is now."""
-        frame = self.plane_frame()
+        """Lays this turtle's plane back on the page, square with it: the turtle stays where
+        it is, and from now on `pos` and `heading` are page coordinates again."""
+        page_pose = self.page_pose()
         self.detach()
-        self.placement = frame
+        self.placement = IDENTITY
+        self.pose = page_pose
 
     def detach(self) -> None:
         """Takes this turtle off its carrier's passenger list (placement left as is)."""

@@ -10,9 +10,11 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from mwturtle import Project
+from mwturtle.views.observer import observe
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
 TIGHT = 1e-9
@@ -130,3 +132,41 @@ def test_e6_matches_a_plain_python_pursuit_exactly() -> None:
         assert project.page.turtles[name].page_pose().position == pytest.approx(
             corners[index], abs=1e-9
         )
+
+
+def test_e5_from_grays_point_of_view_grays_trail_is_a_point() -> None:
+    project = load("e5_transfix.logo")
+    project.run("gray, transfix", ticks=360)
+    recording = project.page.recording
+    gray, black = recording.index_of("gray"), recording.index_of("black")
+    assert recording.observer_at() == gray
+    page_view = observe(recording, observer=None)
+    gray_view = observe(recording, observer=gray)
+    mine = gray_view.segments.turtle == gray
+    assert mine.sum() == 360
+    # every point of gray's own trail maps to gray itself, the centre of its view
+    # (float32 storage: 1e-3 px on coordinates of a few hundred)
+    for coordinate in ("x0", "y0", "x1", "y1"):
+        assert np.abs(getattr(gray_view.segments, coordinate)[mine]).max() < 1e-3
+    # black's trail, seen from gray, is another curve than on the page
+    theirs = page_view.segments.turtle == black
+    moved = np.hypot(
+        gray_view.segments.x1[theirs] - page_view.segments.x1[theirs],
+        gray_view.segments.y1[theirs] - page_view.segments.y1[theirs],
+    )
+    assert moved.max() > 100
+    # and gray sits at the centre, heading up
+    row = list(gray_view.turtles.turtle).index(gray)
+    assert (gray_view.turtles.x[row], gray_view.turtles.y[row]) == pytest.approx((0, 0), abs=1e-3)
+    assert gray_view.turtles.heading[row] == pytest.approx(0, abs=1e-3)
+
+
+def test_e5_black_trail_seen_from_black_is_a_point_too() -> None:
+    project = load("e5_transfix.logo")
+    project.run("", ticks=100)
+    recording = project.page.recording
+    black = recording.index_of("black")
+    view = observe(recording, observer=black)
+    mine = view.segments.turtle == black
+    assert np.abs(view.segments.x1[mine]).max() < 1e-3
+    assert np.abs(view.segments.y0[mine]).max() < 1e-3
