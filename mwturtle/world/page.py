@@ -282,4 +282,5 @@ def _columns(names: tuple[str, ...], rows: list[tuple]) -> dict[str, np.ndarray]
     """Gives rows of values as named numpy columns (none at all for no rows)."""
     if not rows:
         return {}
-    return {name: np.asarray(values) for name, values in zip(names, zip(*rows, strict=True), strict=True)}
+    columns = zip(*rows, strict=True)
+    return {name: np.asarray(values) for name, values in zip(names, columns, strict=True)}
