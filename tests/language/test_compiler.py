@@ -1,0 +1,62 @@
+"""The compiler: trees become Python functions; spans lead failures back to Logo."""
+
+from __future__ import annotations
+
+import pytest
+
+from mwturtle import LogoError
+from mwturtle.language.compiler import _SOURCE_MAPS, python_name
+from mwturtle.language.reader import read
+from mwturtle.runtime.interpreter import Interpreter
+
+
+def test_literal_control_lists_compile_inline_and_output_is_a_return() -> None:
+    interpreter = Interpreter()
+    interpreter.run("to f :n\nrepeat :n [if repcount = 3 [output repcount]]\noutput 0\nend")
+    assert interpreter.run("print f 5 print f 2") == "3\n0\n"
+    function = interpreter.namespace[python_name("U_", "f")]
+    assert _SOURCE_MAPS[function.__code__.co_filename].procedure == "f"
+    names = set(function.__code__.co_names)
+    # the loop and the test are Python's own: no call of the run-time repeat or if
+    assert "P_repeat" not in names and "P_if" not in names
+    assert "_repeat_count" in names
+
+
+def test_lists_known_only_at_run_time_are_compiled_when_run_and_cached() -> None:
+    interpreter = Interpreter()
+    interpreter.run('to g :body\nrepeat 3 :body\nend\nmake "n 0')
+    interpreter.run('g [make "n :n + 1] g [make "n :n + 1]')
+    assert interpreter.run("print :n") == "6\n"
+    assert ("make", '"n', ":n", "+", 1) in interpreter._compiled_lists
+
+
+def test_variables_are_shallow_bound_and_restored_after_an_error() -> None:
+    interpreter = Interpreter()
+    interpreter.run('make "x "outer\nto f :x\nprint :x\nprint 1 / 0\nend')
+    with pytest.raises(LogoError):
+        interpreter.run("f 5")
+    assert interpreter.variables["x"] == "outer"
+
+
+def test_a_failure_deep_in_an_expression_points_at_its_call() -> None:
+    interpreter = Interpreter()
+    with pytest.raises(LogoError) as caught:
+        interpreter.run('print (list 1 2 sum 3 first [])')
+    assert caught.value.message == "first doesn't like [] as input"
+    assert (caught.value.line, caught.value.column) == (1, 23)
+
+
+def test_generator_mode_is_used_only_for_procedures_that_can_wait() -> None:
+    interpreter = Interpreter()
+    interpreter.run("to a\nb\nend\nto b\nwait 1\nend\nto c\nprint 1\nend")
+    assert interpreter.may_wait("a") and interpreter.may_wait("b")
+    assert not interpreter.may_wait("c")
+    assert interpreter.list_may_wait(("a",)) and not interpreter.list_may_wait(("c",))
+
+
+def test_tokens_are_read_once_and_treeified_at_first_run() -> None:
+    interpreter = Interpreter()
+    interpreter.run("to later\nprint helper 2\nend")  # helper is not defined yet
+    interpreter.run("to helper :x\noutput :x * 10\nend")
+    assert interpreter.run("later") == "20\n"
+    assert read("print 1")  # the reader alone needs no procedure table
