@@ -8,7 +8,9 @@ look at types when the result is not a number, which keeps `:n - 1` one call.
 from __future__ import annotations
 
 import math
+import operator
 import random as _random_module
+from collections.abc import Callable
 from typing import Any
 
 from ...language.values import FALSE, TRUE, Value, as_number, equal
@@ -109,24 +111,24 @@ def _compare(op: str, a: Any, b: Any) -> tuple[int | float, int | float]:
     return number(op, a), number(op, b)
 
 
-def op_lt_b(a: Any, b: Any) -> bool:
-    x, y = _compare("<", a, b)
-    return x < y
+def _comparison(op: str, compare: Callable[[Any, Any], bool]) -> tuple[Callable, Callable]:
+    """Gives the two forms of an ordering operator: a Python bool (for `if` tests) and
+    a Logo word (for values)."""
+
+    def as_bool(a: Any, b: Any) -> bool:
+        x, y = _compare(op, a, b)
+        return compare(x, y)
+
+    def as_word(a: Any, b: Any) -> str:
+        return TRUE if as_bool(a, b) else FALSE
+
+    return as_bool, as_word
 
 
-def op_gt_b(a: Any, b: Any) -> bool:
-    x, y = _compare(">", a, b)
-    return x > y
-
-
-def op_le_b(a: Any, b: Any) -> bool:
-    x, y = _compare("<=", a, b)
-    return x <= y
-
-
-def op_ge_b(a: Any, b: Any) -> bool:
-    x, y = _compare(">=", a, b)
-    return x >= y
+op_lt_b, op_lt = _comparison("<", operator.lt)
+op_gt_b, op_gt = _comparison(">", operator.gt)
+op_le_b, op_le = _comparison("<=", operator.le)
+op_ge_b, op_ge = _comparison(">=", operator.ge)
 
 
 def op_eq_b(a: Any, b: Any) -> bool:
@@ -135,22 +137,6 @@ def op_eq_b(a: Any, b: Any) -> bool:
 
 def op_ne_b(a: Any, b: Any) -> bool:
     return not equal(a, b)
-
-
-def op_lt(a: Any, b: Any) -> str:
-    return TRUE if op_lt_b(a, b) else FALSE
-
-
-def op_gt(a: Any, b: Any) -> str:
-    return TRUE if op_gt_b(a, b) else FALSE
-
-
-def op_le(a: Any, b: Any) -> str:
-    return TRUE if op_le_b(a, b) else FALSE
-
-
-def op_ge(a: Any, b: Any) -> str:
-    return TRUE if op_ge_b(a, b) else FALSE
 
 
 def op_eq(a: Any, b: Any) -> str:
