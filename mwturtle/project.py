@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .errors import LogoError
+from .recording import Recording
 from .runtime.interpreter import Interpreter
 from .world.page import Page
 from .world.primitives import WORLD_PRIMITIVES
@@ -19,7 +20,7 @@ class Project:
 
     def __init__(self, seed: int = 0) -> None:
         self.interpreter = Interpreter(seed=seed, extra_primitives=WORLD_PRIMITIVES)
-        self.world = World(self.interpreter)
+        self.world = World(self.interpreter, _new_recording)
         self.interpreter.world = self.world
 
     @property
@@ -43,3 +44,8 @@ class Project:
         finally:
             self.page.record()
         return printed + interpreter.take_output()
+
+
+def _new_recording(width: int, height: int) -> Recording:
+    """Gives the recording of a new page (the project wires the world to the recording)."""
+    return Recording(page_width=width, page_height=height)

@@ -18,7 +18,6 @@ from typing import Any
 import numpy as np
 
 from ..errors import LogoError
-from ..recording import Recording
 from ..runtime.scheduler import Scheduler
 from .colors import color_number
 from .frames import Pose
@@ -44,6 +43,7 @@ class Page:
         self,
         name: str,
         runtime: Any,
+        make_recording: Callable[[int, int], Any],
         width: int = DEFAULT_WIDTH,
         height: int = DEFAULT_HEIGHT,
     ) -> None:
@@ -56,7 +56,9 @@ class Page:
         self.background = WHITE
         self.observer: Turtle | None = None
         self.scheduler = Scheduler(runtime)
-        self._recording = Recording(page_width=width, page_height=height)
+        # The recording is a later stage of the pipeline: the project hands in how to make
+        # one (mwturtle.recording.Recording), so the world never imports it.
+        self._recording = make_recording(width, height)
         # The dynamics step of a tick (mass, velocity, field), set by the world.
         self.dynamics: Callable[[Page], None] | None = None
         # What the ticks drew and left, held here and written out in bulk (`flush`): one
@@ -72,7 +74,7 @@ class Page:
         return f"Page({self.name!r}, tick={self.tick}, turtles={list(self.turtles)})"
 
     @property
-    def recording(self) -> Recording:
+    def recording(self) -> Any:
         """The page's recording, everything up to now written out."""
         self.flush()
         return self._recording

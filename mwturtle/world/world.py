@@ -7,6 +7,7 @@ current turtle is per page: going to another page talks to the turtle last used 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from ..errors import LogoError
@@ -18,8 +19,9 @@ from .turtle import Turtle
 class World:
     """Pages with turtles; one is current."""
 
-    def __init__(self, runtime: Any) -> None:
+    def __init__(self, runtime: Any, make_recording: Callable[[int, int], Any]) -> None:
         self.runtime = runtime
+        self.make_recording = make_recording
         self.pages: dict[str, Page] = {}
         self.page = self.new_page("page1")
         self._current: dict[str, Turtle | None] = {}
@@ -50,7 +52,7 @@ class World:
         """Makes a page and goes to it."""
         if name in self.pages:
             raise LogoError("custom", text=f"{name} is already a page")
-        page = Page(name, self.runtime)
+        page = Page(name, self.runtime, self.make_recording)
         self.pages[name] = page
         self.page = page
         return page
