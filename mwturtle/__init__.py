@@ -1,7 +1,25 @@
-"""mwturtle: MicroWorlds-style Logo with glass planes, frames of reference and fields."""
+"""mwturtle: MicroWorlds-style Logo with glass planes, frames of reference and fields.
+
+`Project` is imported on first use, so that importing one stage of the pipeline
+(`mwturtle.language`, say) loads nothing to its right.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
 
 from .errors import LogoError
-from .project import Project
+
+if TYPE_CHECKING:
+    from .project import Project
 
 __all__ = ["LogoError", "Project"]
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str) -> Any:
+    if name == "Project":
+        from .project import Project  # noqa: PLC0415 - lazy on purpose, see above
+
+        return Project
+    raise AttributeError(f"module 'mwturtle' has no attribute {name!r}")
