@@ -100,6 +100,9 @@ class Interpreter(Environment):
             name: PrimitiveInfo(entry.name, entry.arity, entry.outputs)
             for name, entry in self.primitives.items()
         }
+        self.namespace = self._new_namespace()
+        self.compiler = Compiler(self, self.namespace)
+        self.generation = 0
         self._new_generation()
 
     # --- Environment ---------------------------------------------------------------------
@@ -116,7 +119,8 @@ class Interpreter(Environment):
 
     # --- namespace -----------------------------------------------------------------------
 
-    def _new_generation(self) -> None:
+    def _new_namespace(self) -> dict[str, Any]:
+        """Gives the namespace generated code runs in: helpers, operators, primitives."""
         namespace: dict[str, Any] = {
             "__builtins__": {"range": range, "float": float, "len": len},
             "_V": self.variables,
@@ -143,11 +147,18 @@ class Interpreter(Environment):
             if entry.needs_runtime:
                 function = functools.partial(function, self)
             namespace[python_name("P_", name)] = function
+        return namespace
+
+    def _new_generation(self) -> None:
+        """Forgets every compiled tree: arities may have changed. The namespace itself stays,
+        with a fresh first-call stub per procedure, so code still running (a process body
+        compiled before) calls the new definitions; processes also recompile their own
+        bodies when they see a new `generation`."""
+        self.generation += 1
+        namespace = self.namespace
         for name in self.procedures:
             namespace[python_name("U_", name)] = self._compile_on_first_call(name)
             namespace[python_name("G_", name)] = self._compile_generator_on_first_call(name)
-        self.namespace = namespace
-        self.compiler = Compiler(self, namespace)
         self._compiled_lists: dict[tuple, Callable[[], Any]] = {}
         self._compiled_generators: dict[tuple, Callable[[], Any]] = {}
         self._waiting_procedures: frozenset[str] | None = None
@@ -259,6 +270,19 @@ class Interpreter(Environment):
         finally:
             self._run_depth -= 1
 
+    def call_procedure(self, name: str, *arguments: Value) -> Value | None:
+        """Gives what the user procedure `name` outputs (None if it outputs nothing), called
+        with `arguments` as a Logo instruction would; failures come out raw (make them Logo
+        errors with `as_logo_error`). The world calls `field` this way."""
+        procedure = self.procedures.get(name)
+        if procedure is None:
+            raise LogoError("dont_know", name=name)
+        if not procedure.arity.admits(len(arguments)):
+            few = len(arguments) < procedure.arity.minimum
+            raise LogoError("not_enough_inputs" if few else "too_many_inputs", name=name)
+        # Looked up at each call: the first call replaces the entry with the compiled code.
+        return self.namespace[_procedure_key(name)](*arguments)
+
     def check_result(self, result: Any) -> None:
         """An instruction list run as a command must not leave a value behind."""
         if result is not None:
@@ -348,6 +372,11 @@ class Interpreter(Environment):
             entry = self.primitives.get(node.name)
             if entry is not None and entry.name == error.data["name"]:
                 error.data["name"] = node.name
+
+
+@functools.lru_cache(maxsize=1024)
+def _procedure_key(name: str) -> str:
+    return python_name("U_", name)
 
 
 def _words_in(tokens: Any) -> set[str]:

@@ -12,7 +12,7 @@ out of the shared table while others run (`variables.swap_out`), and puts them b
 
 from __future__ import annotations
 
-from collections.abc import Callable, Generator, Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -45,6 +45,7 @@ class Process:
     generator: Iterator[int] | None = None
     condition: tuple | None = None  # a `when` process's condition list
     wake_tick: int = 0
+    generation: int = 0  # the interpreter's generation its plain body was compiled in
     alive: bool = True
     bindings: list[tuple[str, Any]] = field(default_factory=list)
     suspended_values: list[Any] = field(default_factory=list)
@@ -92,14 +93,13 @@ class Scheduler:
         waits = runtime.list_may_wait(body)
         if kind == "forever" and not waits:
             process.step_plain = runtime.compiled_list(body)
+            process.generation = runtime.generation
         elif kind == "when":
             assert condition is not None
             process.condition = condition
             process.generator = _when(runtime, condition, body)
         else:
-            body_function = runtime.compiled_generator(body) if waits else None
-            plain = None if waits else runtime.compiled_list(body)
-            process.generator = _body_loop(runtime, kind, body_function, plain, period)
+            process.generator = _body_loop(runtime, kind, body, waits, period)
         self.processes.append(process)
         return process
 
@@ -123,6 +123,10 @@ class Scheduler:
         runtime.in_process = True
         try:
             if process.step_plain is not None:
+                if process.generation != runtime.generation:
+                    # Procedures were defined since: compile the body again (new arities).
+                    process.step_plain = runtime.compiled_list(process.body)
+                    process.generation = runtime.generation
                 runtime.check_result(process.step_plain())
                 process.wake_tick = tick + 1
             else:
@@ -166,20 +170,14 @@ class Scheduler:
         self.processes.clear()
 
 
-def _body_loop(
-    runtime: Any,
-    kind: str,
-    body_function: Callable[[], Generator[int, None, Any]] | None,
-    plain: Callable[[], Any] | None,
-    period: int,
-) -> Iterator[int]:
-    """The generator of a launch/every/forever process: run the body, sleep, again."""
+def _body_loop(runtime: Any, kind: str, body: tuple, waits: bool, period: int) -> Iterator[int]:
+    """The generator of a launch/every/forever process: run the body, sleep, again. The
+    body's code is looked up each time (a cached lookup), so redefinitions take effect."""
     while True:
-        if body_function is not None:
-            result = yield from body_function()
+        if waits:
+            result = yield from runtime.compiled_generator(body)()
         else:
-            assert plain is not None
-            result = plain()
+            result = runtime.compiled_list(body)()
         runtime.check_result(result)
         if kind == "launch":
             return
@@ -189,12 +187,10 @@ def _body_loop(
 def _when(runtime: Any, condition: tuple, body: tuple) -> Iterator[int]:
     """A `when` process: each tick test the condition; run the body each time it turns
     from false to true (so a lasting condition fires once, not every tick)."""
-    test = runtime.compiled_list(condition)
-    action = runtime.compiled_list(body)
     was_true = False
     while True:
-        now_true = truth(test(), "when")
+        now_true = truth(runtime.compiled_list(condition)(), "when")
         if now_true and not was_true:
-            runtime.check_result(action())
+            runtime.check_result(runtime.compiled_list(body)())
         was_true = now_true
         yield 1

@@ -132,3 +132,14 @@ def test_interrupting_the_clock_keeps_the_project() -> None:
     assert caught.value.kind == "stopped"
     assert project.run("print :n > 0") == "true\n"
     project.run("", ticks=1)
+
+
+def test_a_running_process_uses_a_procedure_redefined_in_a_later_cell() -> None:
+    project = Project()
+    project.run('to step\nmake "n :n + 1\nend\nmake "n 0 forever [step]', ticks=3)
+    project.run('to step\nmake "n :n + 100\nend', ticks=2)
+    assert project.run("print :n") == "203\n"
+    # with another arity the process's own body is compiled again
+    project.run('to step :k\nmake "n :n + :k\nend')
+    out = project.run("", ticks=1)
+    assert "not enough inputs to step" in out
