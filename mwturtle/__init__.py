@@ -13,7 +13,7 @@ from .errors import LogoError
 if TYPE_CHECKING:
     from .project import Project
 
-__all__ = ["LogoError", "Project"]
+__all__ = ["LogoError", "Project", "load_ipython_extension"]
 __version__ = "0.1.0"
 
 
@@ -23,3 +23,10 @@ def __getattr__(name: str) -> Any:
 
         return Project
     raise AttributeError(f"module 'mwturtle' has no attribute {name!r}")
+
+
+def load_ipython_extension(ipython: object) -> None:
+    """Register the `%%logo` magic (`%load_ext mwturtle`); Jupyter is imported only now."""
+    from .notebook import load_ipython_extension as load  # noqa: PLC0415 - lazy, see above
+
+    load(ipython)

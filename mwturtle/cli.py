@@ -1,5 +1,6 @@
 """The command line: `mwturtle run FILE.logo` prints what the program prints, and can
-draw the page: `--png OUT`, `--svg OUT`, from a turtle's point of view with `--observer`."""
+draw the page: `--png OUT`, `--svg OUT`, from a turtle's point of view with `--observer`,
+and export the run: `--gif OUT` (animated), `--html OUT` (an offline player)."""
 
 from __future__ import annotations
 
@@ -21,6 +22,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--ticks", type=int, default=0, help="ticks to run after the program")
     run.add_argument("--png", type=Path, help="write a PNG picture of the page")
     run.add_argument("--svg", type=Path, help="write an SVG picture of the page")
+    run.add_argument("--gif", type=Path, help="write an animated GIF of the run")
+    run.add_argument("--html", type=Path, help="write an HTML file that plays the run offline")
     run.add_argument(
         "--observer",
         help="draw from this turtle's point of view ('page' for the page itself; "
@@ -52,7 +55,7 @@ def main(argv: list[str] | None = None) -> int:
     except LogoError as error:
         print(f"{arguments.file}: {error.describe()}", file=sys.stderr)
         status = 1
-    if arguments.png or arguments.svg:
+    if arguments.png or arguments.svg or arguments.gif or arguments.html:
         recording = project.page.recording
         observer = recording.observer_at()
         if arguments.observer:
@@ -69,6 +72,16 @@ def main(argv: list[str] | None = None) -> int:
             arguments.png.write_bytes(render_png(recording, None, observer, **options))
         if arguments.svg:
             arguments.svg.write_text(render_svg(recording, None, observer, **options))
+        if arguments.gif or arguments.html:
+            from .notebook.export import render_gif, render_html  # noqa: PLC0415 - only if asked
+
+            if arguments.gif:
+                arguments.gif.write_bytes(render_gif(recording, observer, **options))
+            if arguments.html:
+                html = render_html(
+                    recording, observer, width=width, height=height, title=arguments.file.stem
+                )
+                arguments.html.write_text(html, encoding="utf-8")
     return status
 
 

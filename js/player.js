@@ -1,0 +1,175 @@
+// Drawing a page's recording on a canvas: trails on an offscreen layer that only grows
+// (append-only while playing forward), turtles redrawn on top every frame. The geometry is
+// layout.js's, the same as the Python renderers' (mwturtle/views/png.py).
+
+import { cssColor, rgb } from "./colors.js";
+import { linePixels, pageViewport, ROUND_JOINS_FROM, drawn, toPixels, turtleTriangle, fitViewport } from "./layout.js";
+import { PoseTrack, observedSegments, observedTurtles } from "./observer.js";
+import { trailPlan } from "./schedule.js";
+
+const BACKGROUND = "rgb(255,255,255)";
+const STATS_KEPT = 600;
+
+/** Draws one PlayerRecording, from the page or from a turtle, at any tick. */
+export class Player {
+  constructor(canvas, { createCanvas, pixelRatio = 1 } = {}) {
+    this.canvas = canvas;
+    this.context = canvas.getContext("2d");
+    this.layer = createCanvas ? createCanvas() : canvas.ownerDocument.createElement("canvas");
+    this.layerContext = this.layer.getContext("2d");
+    this.pixelRatio = pixelRatio;
+    this.recording = null;
+    this.observer = -1; // a turtle index, or -1 for the page
+    this.track = null;
+    this.userViewport = null; // set by zoom, pan and fit; null: the whole page
+    this.layerState = { valid: false, key: "", from: 0, to: 0 };
+    this.drawTimes = [];
+    this.segmentsDrawn = 0; // segments stroked since the start, for the tests
+    this.lastDrawn = null; // {tick, segments, turtles}
+    this.resize(canvas.width / pixelRatio || 640, canvas.height / pixelRatio || 480);
+  }
+
+  /** Set the size in CSS pixels (the canvases get pixelRatio times more pixels). */
+  resize(width, height) {
+    this.width = width;
+    this.height = height;
+    for (const target of [this.canvas, this.layer]) {
+      target.width = Math.round(width * this.pixelRatio);
+      target.height = Math.round(height * this.pixelRatio);
+    }
+    this.invalidate();
+  }
+
+  setRecording(recording) {
+    this.recording = recording;
+    this.track = this.observer >= 0 && recording ? new PoseTrack(recording, this.observer) : null;
+    this.invalidate();
+  }
+
+  setObserver(observer) {
+    if (observer === this.observer) return;
+    this.observer = observer;
+    this.track = observer >= 0 && this.recording ? new PoseTrack(this.recording, observer) : null;
+    this.invalidate();
+  }
+
+  setViewport(viewport) {
+    this.userViewport = viewport;
+    this.invalidate();
+  }
+
+  /** Forget the trail layer: the next draw strokes every visible segment again. */
+  invalidate() {
+    this.layerState = { valid: false, key: "", from: 0, to: 0 };
+  }
+
+  viewport() {
+    if (this.userViewport) return { ...this.userViewport, width: this.width, height: this.height };
+    const recording = this.recording;
+    const pageWidth = recording ? recording.pageWidth : 640;
+    const pageHeight = recording ? recording.pageHeight : 480;
+    return pageViewport(pageWidth, pageHeight, this.width, this.height);
+  }
+
+  /** Give the viewport that fits what is drawn at `tick` (null if nothing is). */
+  fittedViewport(tick) {
+    const recording = this.recording;
+    if (!recording || recording.empty) return null;
+    const from = recording.cleanMarkAt(tick);
+    const to = recording.segmentsUpTo(tick);
+    const segments = observedSegments(recording, from, to, this.track);
+    return fitViewport(segments, observedTurtles(recording, tick, this.track), this.width, this.height);
+  }
+
+  _strokeSegments(context, viewport, start, stop) {
+    const recording = this.recording;
+    if (stop <= start) return;
+    const points = observedSegments(recording, start, stop, this.track);
+    const colors = recording.column("segments", "color");
+    const widths = recording.column("segments", "width");
+    const turtles = recording.column("segments", "turtle");
+    let style = null;
+    let lastX = NaN;
+    let lastY = NaN;
+    let lastTurtle = -1;
+    const flush = () => {
+      if (style !== null) context.stroke();
+    };
+    for (let index = start, slot = 0; index < stop; index += 1, slot += 4) {
+      const key = colors[index] * 1e4 + widths[index];
+      if (key !== style) {
+        flush();
+        style = key;
+        const pixels = linePixels(widths[index], viewport.scale);
+        context.strokeStyle = cssColor(rgb(colors[index]));
+        context.lineWidth = pixels;
+        const round = pixels >= ROUND_JOINS_FROM;
+        context.lineCap = round ? "round" : "butt";
+        context.lineJoin = round ? "round" : "miter";
+        context.beginPath();
+        lastTurtle = -1;
+      }
+      const [ax, ay] = toPixels(viewport, points[slot], points[slot + 1]);
+      const [bx, by] = toPixels(viewport, points[slot + 2], points[slot + 3]);
+      // Join a segment to the previous one of the same turtle where it starts at its end.
+      if (turtles[index] !== lastTurtle || ax !== lastX || ay !== lastY) context.moveTo(ax, ay);
+      context.lineTo(bx, by);
+      lastX = bx;
+      lastY = by;
+      lastTurtle = turtles[index];
+    }
+    flush();
+    this.segmentsDrawn += stop - start;
+  }
+
+  /** Draw the page at `tick` (an integer); gives what was drawn. */
+  draw(tick, now = null) {
+    const started = now ?? (typeof performance !== "undefined" ? performance.now() : 0);
+    const context = this.context;
+    const ratio = this.pixelRatio;
+    context.setTransform(1, 0, 0, 1, 0, 0);
+    context.fillStyle = BACKGROUND;
+    context.fillRect(0, 0, this.canvas.width, this.canvas.height);
+    const recording = this.recording;
+    if (!recording || recording.empty) {
+      this.lastDrawn = { tick, segments: 0, turtles: 0 };
+      return this.lastDrawn;
+    }
+    const viewport = this.viewport();
+    const from = recording.cleanMarkAt(tick);
+    const to = recording.segmentsUpTo(tick);
+    const key = `${this.observer}|${viewport.scale}|${viewport.centerX}|${viewport.centerY}|${this.width}x${this.height}`;
+    const plan = trailPlan(this.layerState, from, to, key);
+    const layer = this.layerContext;
+    layer.setTransform(ratio, 0, 0, ratio, 0, 0);
+    if (plan.clear) layer.clearRect(0, 0, this.width, this.height);
+    this._strokeSegments(layer, viewport, plan.start, plan.stop);
+    this.layerState = { valid: true, key, from, to };
+    context.drawImage(this.layer, 0, 0);
+    context.setTransform(ratio, 0, 0, ratio, 0, 0);
+    const turtles = observedTurtles(recording, tick, this.track);
+    let shown = 0;
+    context.lineWidth = 1;
+    context.lineJoin = "round";
+    for (const turtle of turtles) {
+      if (!drawn(turtle)) continue;
+      const { points, fill, outline } = turtleTriangle(turtle, viewport);
+      context.beginPath();
+      context.moveTo(points[0][0], points[0][1]);
+      context.lineTo(points[1][0], points[1][1]);
+      context.lineTo(points[2][0], points[2][1]);
+      context.closePath();
+      context.fillStyle = cssColor(fill);
+      context.fill();
+      context.strokeStyle = cssColor(outline);
+      context.stroke();
+      shown += 1;
+    }
+    if (typeof performance !== "undefined") {
+      this.drawTimes.push(performance.now() - started);
+      if (this.drawTimes.length > STATS_KEPT) this.drawTimes.shift();
+    }
+    this.lastDrawn = { tick, segments: to - from, turtles: shown };
+    return this.lastDrawn;
+  }
+}

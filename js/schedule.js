@@ -1,0 +1,107 @@
+// Time in the player, as pure functions: the playback clock, the frame ticker (rAF with a
+// timer fallback), what to draw on the trail layer, and when to ask the kernel for more.
+
+export const AS_FAST_AS_POSSIBLE = 0; // speed 0: jump to the newest tick every frame
+export const MAX_FRAME_GAP_MS = 250; // a longer pause (hidden tab) does not jump ahead
+export const FALLBACK_MS = 33; // timer frame when requestAnimationFrame does not fire
+export const LIVE_LEAD_SECONDS = 1; // ask for more when less than this much is left
+export const MIN_LIVE_TICKS = 30;
+export const MAX_LIVE_TICKS = 600;
+
+/**
+ * Give the playhead after `elapsedMs` of playing at `speed` ticks per second, from `tick`
+ * (a float: fractions accumulate across frames), never past `lastTick`.
+ */
+export function advancePlayhead(tick, speed, elapsedMs, lastTick) {
+  if (speed === AS_FAST_AS_POSSIBLE) return lastTick;
+  const elapsed = Math.min(Math.max(elapsedMs, 0), MAX_FRAME_GAP_MS);
+  return Math.min(lastTick, tick + (speed * elapsed) / 1000);
+}
+
+/** Give how many ticks to ask the kernel for in one live request at `speed`. */
+export function liveTicks(speed) {
+  if (speed === AS_FAST_AS_POSSIBLE) return MAX_LIVE_TICKS;
+  return Math.min(MAX_LIVE_TICKS, Math.max(MIN_LIVE_TICKS, Math.ceil(speed * LIVE_LEAD_SECONDS)));
+}
+
+/**
+ * Give whether to ask the kernel for the next chunk now: playing, processes alive, no
+ * request in flight, and less than a second of playback left.
+ */
+export function wantsLiveChunk({ playing, live, pending, tick, lastTick, speed }) {
+  if (!playing || !live || pending) return false;
+  const lead = speed === AS_FAST_AS_POSSIBLE ? 0 : speed * LIVE_LEAD_SECONDS;
+  return lastTick - tick <= lead;
+}
+
+/**
+ * Give what to do to the trail layer to show segments [from, to): the layer holds
+ * [layer.from, layer.to) drawn for `layer.key` (observer and viewport). Either append
+ * [layer.to, to), or clear and draw [from, to).
+ */
+export function trailPlan(layer, from, to, key) {
+  if (layer.valid && layer.key === key && layer.from === from && layer.to <= to) {
+    return { clear: false, start: layer.to, stop: to };
+  }
+  return { clear: true, start: from, stop: to };
+}
+
+/**
+ * A frame loop on requestAnimationFrame with a timer fallback: whichever fires first runs
+ * the frame, and the other is cancelled (VS Code webviews may never fire rAF). `env` holds
+ * requestAnimationFrame, cancelAnimationFrame, setTimeout, clearTimeout and now.
+ */
+export class Ticker {
+  constructor(env, onFrame) {
+    this.env = env;
+    this.onFrame = onFrame;
+    this.running = false;
+    this.frameId = null;
+    this.timerId = null;
+    this.byTimer = 0; // frames the timer ran, for the status and the tests
+    this.byAnimationFrame = 0;
+    this._run = (source) => {
+      this._cancel();
+      if (!this.running) return;
+      if (source === "timer") this.byTimer += 1;
+      else this.byAnimationFrame += 1;
+      try {
+        this.onFrame(this.env.now());
+      } finally {
+        if (this.running) this._schedule();
+      }
+    };
+  }
+
+  start() {
+    if (this.running) return;
+    this.running = true;
+    this._schedule();
+  }
+
+  stop() {
+    this.running = false;
+    this._cancel();
+  }
+
+  _schedule() {
+    const env = this.env;
+    if (env.requestAnimationFrame) this.frameId = env.requestAnimationFrame(() => this._run("frame"));
+    this.timerId = env.setTimeout(() => this._run("timer"), FALLBACK_MS);
+  }
+
+  _cancel() {
+    if (this.frameId !== null && this.env.cancelAnimationFrame) this.env.cancelAnimationFrame(this.frameId);
+    if (this.timerId !== null) this.env.clearTimeout(this.timerId);
+    this.frameId = null;
+    this.timerId = null;
+  }
+}
+
+/** Give the median and 95th percentile of a list of numbers (frame times). */
+export function frameStats(values) {
+  if (!values.length) return { median: null, p95: null, count: 0 };
+  const sorted = [...values].sort((a, b) => a - b);
+  const at = (fraction) => sorted[Math.min(sorted.length - 1, Math.floor(fraction * (sorted.length - 1) + 0.5))];
+  return { median: at(0.5), p95: at(0.95), count: sorted.length };
+}

@@ -1,0 +1,55 @@
+// The offline player: the page widget without a kernel, for the exported HTML file. A small
+// model object stands in for the widget's (get/set/on/off/save_changes/send) and answers the
+// view's requests from the recording embedded in the page.
+
+import { base64ToBytes } from "./decode.js";
+import { PageView } from "./widget.js";
+
+/** A model with the widget's traits, answering requests from one embedded chunk. */
+export class StandaloneModel {
+  constructor(traits, chunkBase64, page) {
+    this.traits = { ...traits };
+    this.handlers = new Map();
+    this.bytes = base64ToBytes(chunkBase64);
+    this.page = page;
+  }
+
+  get(name) {
+    return this.traits[name];
+  }
+
+  set(name, value) {
+    const changed = this.traits[name] !== value;
+    this.traits[name] = value;
+    if (changed) this._emit(`change:${name}`, [value]);
+  }
+
+  save_changes() {}
+
+  on(event, handler) {
+    if (!this.handlers.has(event)) this.handlers.set(event, []);
+    this.handlers.get(event).push(handler);
+  }
+
+  off(event, handler) {
+    const list = this.handlers.get(event) || [];
+    this.handlers.set(event, list.filter((item) => item !== handler));
+  }
+
+  _emit(event, args) {
+    for (const handler of [...(this.handlers.get(event) || [])]) handler(...args);
+  }
+
+  /** The view asks for data: everything is here already, so the answer is the whole chunk. */
+  send(message) {
+    if (!message || message.type !== "request") return;
+    const reply = { type: "chunk", page: this.page, generation: this.traits.generation, tick_from: 0, live: false, errors: [] };
+    Promise.resolve().then(() => this._emit("msg:custom", [reply, [this.bytes]]));
+  }
+}
+
+/** Mount the offline player into `el`; gives the view. */
+export function mountStandalone(el, { traits, chunk, page }) {
+  const model = new StandaloneModel(traits, chunk, page);
+  return new PageView({ model, el, window: el.ownerDocument.defaultView });
+}

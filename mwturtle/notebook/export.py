@@ -1,0 +1,144 @@
+"""Exports of a page's recording: PNG and SVG (the static renderers), an animated GIF, and a
+self-contained HTML file that plays the recording offline with the widget's own JS player.
+
+Nothing here imports Jupyter: the command line uses it too.
+"""
+
+from __future__ import annotations
+
+import html
+import io
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..recording import Recording
+from ..views.png import render_image, render_png
+from ..views.svg import render_svg
+from .assets import js_bundle
+from .serialization import chunk_base64
+
+GIF_FRAMES = 60  # at most, spread evenly over the recorded ticks
+GIF_FPS = 20
+PAGE_LABEL = "page"
+
+
+def gif_ticks(recording: Recording, frames: int = GIF_FRAMES) -> list[int]:
+    """Give the ticks a GIF shows: at most `frames`, evenly spread, the last one included."""
+    first, last = recording.horizon, recording.last_tick
+    if frames < 1:
+        raise ValueError("a GIF needs at least one frame")
+    ticks = np.unique(np.round(np.linspace(first, last, min(frames, last - first + 1))))
+    return [int(tick) for tick in ticks]
+
+
+def render_gif(
+    recording: Recording,
+    observer: int | None = None,
+    *,
+    width: int = 480,
+    height: int = 360,
+    frames: int = GIF_FRAMES,
+    fps: float = GIF_FPS,
+    fit: bool = False,
+) -> bytes:
+    """Give an animated GIF of the recording, from the page or from `observer`, looping."""
+    images = [
+        render_image(recording, tick, observer, width=width, height=height, fit=fit).quantize(
+            colors=255
+        )
+        for tick in gif_ticks(recording, frames)
+    ]
+    buffer = io.BytesIO()
+    images[0].save(
+        buffer,
+        "GIF",
+        save_all=True,
+        append_images=images[1:],
+        duration=max(20, round(1000 / fps)),
+        loop=0,
+    )
+    return buffer.getvalue()
+
+
+def render_html(
+    recording: Recording,
+    observer: int | None = None,
+    *,
+    width: int = 640,
+    height: int = 480,
+    speed: float = 60.0,
+    title: str = "mwturtle",
+    page: str = "page1",
+) -> str:
+    """Give a self-contained HTML page that plays the recording (no network needed)."""
+    names = list(recording.turtle_names)
+    labels = [PAGE_LABEL, *names]
+    numbers = [-1, *range(len(names))]
+    traits = {
+        "page": page,
+        "pages": [page],
+        "width": width,
+        "height": height,
+        "speed": speed,
+        "observer_choice": numbers.index(observer) if observer in numbers else 0,
+        "observer_turtles": numbers,
+        "observer_labels": labels,
+        "observer_inline": True,
+        "generation": 0,
+        "revision": 0,
+    }
+    bundle = js_bundle("standalone.js")
+    if "</script" in bundle.lower():
+        raise ValueError("the player's code cannot be embedded in a <script> element")
+    setup = {"traits": traits, "chunk": chunk_base64(recording), "page": page}
+    return "\n".join(
+        [
+            "<!DOCTYPE html>",
+            '<html lang="en">',
+            "<head>",
+            '<meta charset="utf-8">',
+            f"<title>{html.escape(title)}</title>",
+            "</head>",
+            '<body style="font-family: sans-serif">',
+            '<div id="mwturtle-player"></div>',
+            '<script type="module">',
+            bundle,
+            f"const setup = {json.dumps(setup)};",
+            'const holder = document.getElementById("mwturtle-player");',
+            "window.mwturtleView = mountStandalone(holder, setup);",
+            "</script>",
+            "</body>",
+            "</html>",
+            "",
+        ]
+    )
+
+
+def save(
+    recording: Recording,
+    path: str | Path,
+    *,
+    observer: int | None = None,
+    **options: Any,
+) -> Path:
+    """Write the recording to `path` as its suffix says: .png, .svg, .gif or .html.
+
+    `options` go to the renderer (width, height, fit; frames and fps for a GIF; speed and
+    title for HTML). Gives the path.
+    """
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix == ".png":
+        path.write_bytes(render_png(recording, None, observer, **options))
+    elif suffix == ".svg":
+        path.write_text(render_svg(recording, None, observer, **options), encoding="utf-8")
+    elif suffix == ".gif":
+        path.write_bytes(render_gif(recording, observer, **options))
+    elif suffix in (".html", ".htm"):
+        path.write_text(render_html(recording, observer, **options), encoding="utf-8")
+    else:
+        raise ValueError(f"cannot export to {path.name}: use .png, .svg, .gif or .html")
+    return path

@@ -1,0 +1,49 @@
+"""The text a page shows where no picture can be: page, tick, and each turtle's state.
+
+It is the `text/plain` of the widget's output, so it must be the same on every run (nbval
+compares it): numbers are rounded to two decimals, and nothing holds a memory address.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+DECIMALS = 2
+
+
+def number_text(value: float) -> str:
+    """Give a number rounded to two decimals, as Logo prints it (`3`, `0.5`, `-1.25`)."""
+    rounded = round(float(value), DECIMALS) + 0.0  # + 0.0 turns -0.0 into 0.0
+    text = f"{rounded:.{DECIMALS}f}".rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+def vector_text(values: Iterable[float]) -> str:
+    """Give a vector as a Logo list: `[0 -0.5]`."""
+    return "[" + " ".join(number_text(value) for value in values) + "]"
+
+
+def page_summary(page: Any, observer: str | None = None) -> str:
+    """Give the summary of a page: its name and tick, then one line per turtle with its
+    page position, heading, velocity and mass (hidden turtles say so)."""
+    head = f"page {page.name}, tick {page.tick}"
+    if observer:
+        head += f", seen from {observer}"
+    lines = [head]
+    if not page.turtles:
+        lines.append("  (no turtles)")
+    width = max((len(name) for name in page.turtles), default=0)
+    for name, turtle in page.turtles.items():
+        pose = turtle.page_pose()
+        parts = [
+            f"  {name.ljust(width)}",
+            f"pos {vector_text((pose.x, pose.y))}",
+            f"heading {number_text(pose.heading)}",
+            f"velocity {vector_text(getattr(turtle, 'velocity', (0.0, 0.0)))}",
+            f"mass {number_text(getattr(turtle, 'mass', 1.0))}",
+        ]
+        if not turtle.visible:
+            parts.append("hidden")
+        lines.append("  ".join(parts))
+    return "\n".join(lines)
