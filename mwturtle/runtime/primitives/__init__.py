@@ -64,7 +64,16 @@ def primitive(
 def all_primitives() -> dict[str, Primitive]:
     """Gives the whole table, every family loaded."""
     # Imported here, not at the top: the family modules import this one for `primitive`.
-    from . import control, lists, logic, math, output, processes, variables  # noqa: F401, PLC0415
+    from . import (  # noqa: F401, PLC0415
+        control,
+        lists,
+        logic,
+        math,
+        output,
+        processes,
+        variables,
+        vectors,
+    )
 
     return PRIMITIVES
 
