@@ -5,6 +5,7 @@ from __future__ import annotations
 from .errors import LogoError
 from .recording import Recording
 from .runtime.interpreter import Interpreter
+from .world import dynamics_primitives  # noqa: F401 - registers mass, velocity, ...
 from .world.page import Page
 from .world.primitives import WORLD_PRIMITIVES
 from .world.world import World

@@ -20,6 +20,7 @@ import numpy as np
 from ..errors import LogoError
 from ..runtime.scheduler import Scheduler
 from .colors import color_number
+from .dynamics import Dynamics
 from .frames import Pose
 from .turtle import PEN_ERASE, Turtle
 
@@ -59,8 +60,9 @@ class Page:
         # The recording is a later stage of the pipeline: the project hands in how to make
         # one (mwturtle.recording.Recording), so the world never imports it.
         self._recording = make_recording(width, height)
-        # The dynamics step of a tick (mass, velocity, field), set by the world.
-        self.dynamics: Callable[[Page], None] | None = None
+        # The dynamics step of a tick (mass, velocity, field); it also sets the initial
+        # values given from Python when the clock first leaves zero.
+        self.dynamics: Dynamics | None = Dynamics(runtime)
         # What the ticks drew and left, held here and written out in bulk (`flush`): one
         # numpy append per many ticks instead of several per tick.
         self._segments: list[tuple[int, int, int, float, float, float, float, float, float]] = []
@@ -233,6 +235,8 @@ class Page:
     def run_ticks(self, count: int) -> None:
         """Runs the clock: each tick, every process runs until it yields, then the dynamics
         step, then the recording of the tick."""
+        if count > 0 and self.tick == 0 and self.dynamics is not None:
+            self.dynamics.start(self)
         for _ in range(count):
             self.tick += 1
             try:

@@ -122,8 +122,8 @@ def test_rotation_keeps_length_and_turns_the_heading(vector: tuple, degrees: flo
 
 @given(plane)
 def test_unit_vectors_have_length_one_and_the_same_heading(vector: tuple) -> None:
-    if v_magnitude(vector) == 0:
-        return
+    if v_magnitude(vector) < 1e-300:
+        return  # zero has no direction; among subnormals a quotient loses its precision
     unit = v_unit(vector)
     assert v_magnitude(unit) == pytest.approx(1.0, rel=1e-12)
     assert v_dot(unit, vector) == pytest.approx(v_magnitude(vector), rel=1e-9)

@@ -1,0 +1,106 @@
+"""The paper's dynamics vocabulary: velocity, mass, fixed turtles, and the integrator.
+
+Velocity is in units per tick on the turtle's own plane; the `field` procedure, if there is
+one, gives accelerations (see `dynamics.py`). `ask :who [mass]` reads another turtle's.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..errors import LogoError
+from ..language.values import FALSE, TRUE, Value, logo_bool, quoted_form
+from ..runtime.primitives import doesnt_like
+from ..runtime.primitives.math import integer
+from .dynamics import INTEGRATORS, MAX_SUBSTEPS, Dynamics
+from .primitives import _finite, _me, _number_out, _point, world_primitive
+
+
+def _dynamics(runtime: Any) -> Dynamics:
+    """Gives the current page's dynamics, putting one in if it was taken out."""
+    page = runtime.world.page
+    if page.dynamics is None:
+        page.dynamics = Dynamics(runtime)
+    return page.dynamics
+
+
+@world_primitive("velocity", arity=(0, 0, 0))
+def velocity(runtime: Any) -> tuple:
+    """velocity: [vx vy], how far the turtle goes each tick on its plane."""
+    vx, vy = _me(runtime).velocity
+    return (_number_out(vx), _number_out(vy))
+
+
+@world_primitive("setvelocity", arity=(1, 1, 1), outputs=False)
+def setvelocity(runtime: Any, value: Value) -> None:
+    """setvelocity [vx vy]: from now on the turtle goes vx, vy each tick (changed by the
+    field, if there is one)."""
+    _me(runtime).velocity = _point("setvelocity", value)
+
+
+@world_primitive("mass", arity=(0, 0, 0))
+def mass(runtime: Any) -> float:
+    """mass: the turtle's mass (1 unless set)."""
+    return _number_out(_me(runtime).mass)
+
+
+@world_primitive("setmass", arity=(1, 1, 1), outputs=False)
+def setmass(runtime: Any, value: Value) -> None:
+    """setmass n: the turtle's mass, a number more than 0."""
+    amount = _finite("setmass", value)
+    if amount <= 0:
+        raise LogoError(
+            "custom", text=f"setmass doesn't like {quoted_form(value)}: a mass must be more than 0"
+        )
+    _me(runtime).mass = amount
+
+
+@world_primitive("setfixed", arity=(1, 1, 1), outputs=False)
+def setfixed(runtime: Any, value: Value) -> None:
+    """setfixed "true: the field does not act on the turtle (a pivot, a tractor); it still
+    goes on at its velocity. setfixed "false puts it back under the field."""
+    word = str(value).lower() if type(value) is not tuple else None
+    if word not in {TRUE, FALSE}:
+        raise doesnt_like("setfixed", value)
+    _me(runtime).fixed = word == TRUE
+
+
+@world_primitive("fixed?", "fixedp", arity=(0, 0, 0))
+def fixed_p(runtime: Any) -> str:
+    """fixed?: true if the field does not act on the turtle."""
+    return logo_bool(_me(runtime).fixed)
+
+
+@world_primitive("setintegrator", arity=(1, 1, 1), outputs=False)
+def setintegrator(runtime: Any, value: Value) -> None:
+    """setintegrator "euler (the paper's, the default), "verlet or "rk4: how the page's
+    dynamics step is computed."""
+    word = str(value).lower() if type(value) is not tuple else None
+    if word not in INTEGRATORS:
+        raise LogoError(
+            "custom",
+            text=f"setintegrator doesn't like {quoted_form(value)} as input:"
+            f" choose one of {', '.join(INTEGRATORS)}",
+        )
+    _dynamics(runtime).integrator = word
+
+
+@world_primitive("integrator", arity=(0, 0, 0))
+def integrator(runtime: Any) -> str:
+    """integrator: the page's integrator, euler, verlet or rk4."""
+    return _dynamics(runtime).integrator
+
+
+@world_primitive("setsubsteps", arity=(1, 1, 1), outputs=False)
+def setsubsteps(runtime: Any, value: Value) -> None:
+    """setsubsteps n: the dynamics step of each tick is done as n steps of 1/n tick."""
+    count = integer("setsubsteps", value)
+    if not 1 <= count <= MAX_SUBSTEPS:
+        raise doesnt_like("setsubsteps", value)
+    _dynamics(runtime).substeps = count
+
+
+@world_primitive("substeps", arity=(0, 0, 0))
+def substeps(runtime: Any) -> int:
+    """substeps: how many steps the page's dynamics takes each tick."""
+    return _dynamics(runtime).substeps
