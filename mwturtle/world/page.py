@@ -265,6 +265,9 @@ class Page:
             return
         self._last_state = state_tuple
         tick = self.tick
+        # One frame a tick: a second note within a tick replaces the rows still held.
+        while self._frames and self._frames[-1][0] == tick:
+            self._frames.pop()
         self._frames.extend((tick, *row) for row in state)
         self._frame_tick = tick
         self._frame_positions = {row[0]: (row[1], row[2]) for row in state}
