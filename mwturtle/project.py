@@ -1,14 +1,37 @@
-"""The public entry point: a Logo project (procedures, variables, pages and turtles)."""
+"""The public entry point: a Logo project (procedures, variables, pages and turtles).
+
+A project logs every `run` (its source, the tick it started at, how far the clock went
+after it, how it ended), so it can be recomputed from the clock's zero: `set_initial` gives
+a turtle another initial velocity, mass or position and replays the log in a fresh world,
+every run at the tick it first ran at (DESIGN.md §5; docs/dynamics.md has the rules).
+"""
 
 from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
 
 from .errors import LogoError
 from .recording import Recording
 from .runtime.interpreter import Interpreter
 from .world import dynamics_primitives  # noqa: F401 - registers mass, velocity, ...
+from .world.dynamics import InitialValues, state_of
 from .world.page import Page
 from .world.primitives import WORLD_PRIMITIVES
 from .world.world import World
+
+
+@dataclass
+class LoggedRun:
+    """One `Project.run`: what ran, from which tick, how far the clock went, how it ended."""
+
+    source: str
+    ticks: int  # the ticks asked for
+    start_tick: int  # the current page's clock when it began
+    ticks_run: int = 0  # how far the clock went after the source (less if an error stopped it)
+    failed_in: str | None = None  # "source" or "ticks" when a Logo error ended it
+    interrupted: bool = False  # stopped by a kernel interrupt
 
 
 class Project:
@@ -17,10 +40,19 @@ class Project:
     Definitions and variables persist across `run` calls; a failed run raises `LogoError`
     and keeps everything defined before the error. `page` is the current page:
     `project.page.turtles["gray"].page_pose()` reads a turtle's state from Python.
+    `set_initial` recomputes the run with other initial values; `log` holds the runs.
     """
 
     def __init__(self, seed: int = 0) -> None:
-        self.interpreter = Interpreter(seed=seed, extra_primitives=WORLD_PRIMITIVES)
+        self.seed = seed
+        self.log: list[LoggedRun] = []
+        # Errors of the last recomputation that the first runs did not have.
+        self.replay_errors: list[LogoError] = []
+        self._initial_values: dict[tuple[str, str], InitialValues] = {}
+        self._build()
+
+    def _build(self) -> None:
+        self.interpreter = Interpreter(seed=self.seed, extra_primitives=WORLD_PRIMITIVES)
         self.world = World(self.interpreter, _new_recording)
         self.interpreter.world = self.world
 
@@ -31,20 +63,191 @@ class Project:
 
     def run(self, source: str, ticks: int = 0) -> str:
         """Gives back what the source printed, after running it and then `ticks` ticks
-        (processes and errors of processes print too)."""
+        (processes and errors of processes print too). The run is logged, failed or not:
+        up to its error it changed the project, so a recomputation does it again."""
+        entry = LoggedRun(source, ticks, self.page.tick)
+        self.log.append(entry)
+        self._hand_out_initial_values()
         interpreter = self.interpreter
+        entry.failed_in = "source"
         try:
             printed = interpreter.run(source)
             # The state the cell left is the start of the ticks to come (and their trails).
             self.page.record()
+            entry.failed_in = "ticks"
             if ticks:
-                interpreter.execute(lambda: self.world.run_ticks(ticks))
+                page = self.page
+                before = page.tick
+                try:
+                    self._run_ticks(ticks)
+                finally:
+                    entry.ticks_run = page.tick - before
+            entry.failed_in = None
         except LogoError as error:
+            entry.interrupted = error.kind == "stopped"
             error.output = getattr(error, "output", "") + interpreter.take_output()  # type: ignore[attr-defined]
             raise
         finally:
             self.page.record()
         return printed + interpreter.take_output()
+
+    def _run_ticks(self, count: int) -> None:
+        self.interpreter.execute(lambda: self.world.run_ticks(count))
+
+    def reset(self) -> None:
+        """Starts the project afresh: no procedures, turtles, log or initial values."""
+        on_output = self.interpreter.on_output
+        self.log.clear()
+        self.replay_errors = []
+        self._initial_values.clear()
+        self._build()
+        self.interpreter.on_output = on_output
+
+    # --- the initial state and recomputation --------------------------------------------------
+
+    def initial_state(self) -> dict[str, dict[str, Any]]:
+        """Gives each turtle of the current page its state at the clock's zero: velocity,
+        mass and position (on its plane), and whether it is fixed. Before the first tick,
+        that is the state now."""
+        page = self.page
+        if page.dynamics is not None and page.dynamics.initial_state is not None:
+            return {name: dict(state) for name, state in page.dynamics.initial_state.items()}
+        return {name: state_of(turtle) for name, turtle in page.turtles.items()}
+
+    def set_initial(
+        self,
+        name: str,
+        *,
+        velocity: tuple[float, float] | None = None,
+        mass: float | None = None,
+        position: tuple[float, float] | None = None,
+    ) -> None:
+        """Gives turtle `name` of the current page these values at the clock's zero (None
+        keeps the one it had) and recomputes the run from there: see `recompute`.
+
+        Values set before stay set. A bad value is a LogoError and changes nothing."""
+        turtle = name.lower()
+        if turtle not in self.initial_state():
+            raise LogoError(
+                "custom", text=f"there is no turtle named {name} at the clock's zero"
+            )
+        values = InitialValues(
+            velocity=_pair("velocity", velocity),
+            mass=_mass(mass),
+            position=_pair("position", position),
+        )
+        key = (self.page.name, turtle)
+        before = self._initial_values.get(key)
+        self._initial_values[key] = (before or InitialValues()).merged(values)
+        try:
+            self.recompute()
+        except LogoError as error:
+            if error.kind == "stopped":  # interrupted: the project was left as it was
+                self._restore_initial_value(key, before)
+            raise
+
+    def _restore_initial_value(self, key: tuple[str, str], values: InitialValues | None) -> None:
+        if values is None:
+            self._initial_values.pop(key, None)
+        else:
+            self._initial_values[key] = values
+
+    def recompute(self) -> None:
+        """Runs the project again from the clock's zero in a fresh world: every logged run,
+        in order, each at the tick it first ran at and followed by as many ticks as the
+        clock went after it; the initial values are set just before the first tick.
+
+        An error does not stop the recomputation (as in a notebook, the next cell still
+        runs); the first one the original runs did not have is raised at the end, all of
+        them are in `replay_errors`. An interrupt leaves the project as it was."""
+        fresh = Project(self.seed)
+        fresh._initial_values = self._initial_values
+        errors = [error for entry in self.log if (error := fresh._replay(entry)) is not None]
+        fresh._hand_out_initial_values()
+        for page in fresh.world.pages.values():
+            if page.tick == 0 and page.dynamics is not None:
+                page.dynamics.apply_initial_values(page)
+        on_output = self.interpreter.on_output
+        self.interpreter, self.world = fresh.interpreter, fresh.world
+        self.interpreter.on_output = on_output
+        self.replay_errors = errors
+        if errors:
+            raise errors[0]
+
+    def _replay(self, entry: LoggedRun) -> LogoError | None:
+        """Runs a logged run again; gives the first error it meets that the original run
+        did not have (an interrupt is raised)."""
+        if entry.interrupted and entry.failed_in == "source":
+            return None  # where a hand-stopped cell stopped depends on the wall clock
+        self._hand_out_initial_values()
+        surprise: LogoError | None = None
+        try:
+            if self.page.tick < entry.start_tick:
+                # The clock was run outside `run` (by the widget, say): catch it up.
+                surprise = _unless_stopped(self._run_ticks, entry.start_tick - self.page.tick)
+            try:
+                self.interpreter.run(entry.source)
+            except LogoError as error:
+                _raise_if_stopped(error)
+                return surprise or (None if entry.failed_in == "source" else error)
+            self.page.record()
+            if entry.ticks_run:
+                page = self.page
+                end = page.tick + entry.ticks_run
+                error = _unless_stopped(self._run_ticks, entry.ticks_run)
+                expected = entry.failed_in == "ticks" and page.tick == end
+                if error is not None and not expected:
+                    surprise = surprise or error
+        finally:
+            self.page.record()
+            self.interpreter.take_output()
+        return surprise
+
+    def _hand_out_initial_values(self) -> None:
+        """Gives each page's dynamics the initial values set for its turtles."""
+        for (page_name, turtle), values in self._initial_values.items():
+            page = self.world.pages.get(page_name)
+            if page is not None and page.dynamics is not None:
+                page.dynamics.initial_values[turtle] = values
+
+
+def _raise_if_stopped(error: LogoError) -> None:
+    if error.kind == "stopped":
+        raise error
+
+
+def _unless_stopped(function: Any, *arguments: Any) -> LogoError | None:
+    """Gives the Logo error the call raised (None if none); an interrupt is raised on."""
+    try:
+        function(*arguments)
+    except LogoError as error:
+        _raise_if_stopped(error)
+        return error
+    return None
+
+
+def _pair(what: str, value: tuple[float, float] | None) -> tuple[float, float] | None:
+    if value is None:
+        return None
+    try:
+        x, y = (float(item) for item in value)
+    except (TypeError, ValueError):
+        raise LogoError("custom", text=f"an initial {what} is two numbers, not {value!r}") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise LogoError("custom", text=f"an initial {what} must be finite, not {value!r}")
+    return (x, y)
+
+
+def _mass(value: float | None) -> float | None:
+    if value is None:
+        return None
+    try:
+        amount = float(value)
+    except (TypeError, ValueError):
+        raise LogoError("custom", text=f"a mass is a number, not {value!r}") from None
+    if not (math.isfinite(amount) and amount > 0):
+        raise LogoError("custom", text=f"a mass must be more than 0, not {value!r}")
+    return amount
 
 
 def _new_recording(width: int, height: int) -> Recording:
