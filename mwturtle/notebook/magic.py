@@ -16,7 +16,6 @@ page widget, anything else runs as one line of Logo.
 from __future__ import annotations
 
 import argparse
-import shlex
 import sys
 from dataclasses import dataclass, field
 from typing import Any
@@ -46,8 +45,24 @@ def _parser() -> _Parser:
     parser.add_argument("--project", default=DEFAULT_PROJECT, help="which project")
     parser.add_argument("--observer", help="show the page from this turtle ('page': the page)")
     parser.add_argument("--quiet", action="store_true", help="show no widget")
-    parser.add_argument("words", nargs="*", help="line magic: stop, reset, view or Logo")
     return parser
+
+
+def split_options(line: str) -> tuple[list[str], str]:
+    """Give the leading `--options` of a magic's line and the rest as it was written (the
+    line magic's Logo, whose quotes are Logo's, not a shell's)."""
+    options: list[str] = []
+    rest = line.strip()
+    takes_value = {"--ticks", "--page", "--project", "--observer"}
+    while rest.startswith("--"):
+        word, _, rest = rest.partition(" ")
+        rest = rest.lstrip()
+        options.append(word)
+        if word in takes_value and "=" not in word and rest:
+            value, _, rest = rest.partition(" ")
+            rest = rest.lstrip()
+            options.append(value)
+    return options, rest
 
 
 def error_message(error: LogoError, source: str) -> str:
@@ -95,19 +110,19 @@ class LogoMagics(Magics):
     @line_cell_magic
     def logo(self, line: str, cell: str | None = None) -> None:
         """Run Logo: `%%logo [options]` for a cell, `%logo stop|reset|view|...` for a line."""
-        arguments = _parser().parse_args(shlex.split(line))
+        words, rest = split_options(line)
+        arguments = _parser().parse_args(words)
         if cell is None:
-            self._line(arguments)
+            self._line(arguments, rest)
             return
-        if arguments.words:
-            raise UsageError(f"%%logo: unexpected {' '.join(arguments.words)} (options only)")
+        if rest:
+            raise UsageError(f"%%logo: unexpected {rest!r} (the cell's first line takes options)")
         workspace = self._workspace(arguments.project, reset=arguments.reset)
         if self._run(workspace, cell, arguments) and not arguments.quiet:
             self._show(workspace, arguments)
 
-    def _line(self, arguments: argparse.Namespace) -> None:
-        words = arguments.words
-        command = words[0].lower() if len(words) == 1 else None
+    def _line(self, arguments: argparse.Namespace, rest: str) -> None:
+        command = rest.lower() if rest.lower() in ("reset", "stop", "view") else None
         if command == "reset":
             self._workspace(arguments.project, reset=True)
             return
@@ -117,10 +132,10 @@ class LogoMagics(Magics):
                 page.scheduler.stop_all()
             _notify(workspace.project)
             return
-        if command == "view" or not words:
+        if command == "view" or not rest:
             self._show(workspace, arguments)
             return
-        self._run(workspace, " ".join(words), arguments)
+        self._run(workspace, rest, arguments)
 
     def _run(self, workspace: _Workspace, source: str, arguments: argparse.Namespace) -> bool:
         """Run `source` in the workspace's project; gives False after a Logo error."""

@@ -328,6 +328,8 @@ class PageWidget(ipywidgets.VBox):
             self._loading = True
             try:
                 self.turtle_dropdown.options = names
+                if names and self.turtle_dropdown.value is None:
+                    self.turtle_dropdown.value = names[0]
             finally:
                 self._loading = False
 

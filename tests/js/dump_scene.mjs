@@ -1,0 +1,26 @@
+// For tests/notebook/test_js_parity.py: decode a chunk file as the player does and print
+// what it would draw at a tick from an observer, as JSON (the Python side compares it with
+// mwturtle/views). Usage: node dump_scene.mjs CHUNK_FILE TICK OBSERVER WIDTH HEIGHT
+import { readFileSync } from "node:fs";
+import { decodeChunk } from "../../js/decode.js";
+import { PlayerRecording } from "../../js/recording.js";
+import { PoseTrack, observedSegments, observedTurtles } from "../../js/observer.js";
+import { pageViewport, turtleTriangle, drawn } from "../../js/layout.js";
+import { rgb } from "../../js/colors.js";
+
+const [file, tickText, observerText, widthText, heightText] = process.argv.slice(2);
+const tick = Number(tickText);
+const observer = Number(observerText);
+const recording = new PlayerRecording();
+const bytes = readFileSync(file);
+recording.applyChunk(decodeChunk(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength)));
+const track = observer >= 0 ? new PoseTrack(recording, observer) : null;
+const from = recording.cleanMarkAt(tick);
+const to = recording.segmentsUpTo(tick);
+const segments = Array.from(observedSegments(recording, from, to, track));
+const turtles = observedTurtles(recording, tick, track);
+const viewport = pageViewport(recording.pageWidth, recording.pageHeight, Number(widthText), Number(heightText));
+const triangles = turtles.filter(drawn).map((turtle) => ({ turtle: turtle.turtle, ...turtleTriangle(turtle, viewport) }));
+const colors = [];
+for (let tenth = 0; tenth < 1400; tenth += 1) colors.push(rgb(tenth / 10));
+console.log(JSON.stringify({ from, to, segments, turtles, triangles, colors, lastTick: recording.lastTick }));

@@ -1,0 +1,144 @@
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import widget, { PageView, TRAITS, statusText } from "../../js/widget.js";
+import { FakeModel, DEFAULT_TRAITS, fakeWindow, walkChunk } from "./helpers.mjs";
+
+function mount(traits = {}) {
+  const { window, el } = fakeWindow();
+  const model = new FakeModel({ ...DEFAULT_TRAITS, ...traits });
+  const cleanup = widget.render({ model, el });
+  const view = el.children[0].__mwturtle;
+  return { window, el, model, cleanup, view };
+}
+
+const chunkReply = (generation, tickFrom, live, bytes, page = "page1") => [
+  { type: "chunk", page, generation, tick_from: tickFrom, live, errors: [] },
+  [new DataView(bytes)],
+];
+
+test("the view reads only the traits it declares", () => {
+  const { view } = mount();
+  assert.ok(view instanceof PageView);
+  assert.deepEqual(Object.keys(DEFAULT_TRAITS).sort(), [...TRAITS].sort());
+});
+
+test("a new view asks for the whole recording, then draws it", () => {
+  const { window, model, view } = mount();
+  assert.deepEqual(model.sent, [{ type: "request", page: "page1", from_tick: 0, generation: 0, advance: 0 }]);
+  model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(10)));
+  window.frame();
+  assert.equal(view.tick, 10, "shows the last tick, as the PNG does");
+  assert.deepEqual(view.player.lastDrawn, { tick: 10, segments: 10, turtles: 2 });
+  assert.match(view.status.textContent, /tick 10 \/ 10/);
+});
+
+test("play replays a finished run from the start, and stops at the end", () => {
+  const { window, model, view } = mount();
+  model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(10)));
+  window.frame();
+  view.act("play");
+  assert.equal(view.playing, true);
+  assert.equal(view.tick, 0);
+  window.frame(16);
+  window.frame(50);
+  assert.ok(view.tick > 2 && view.tick < 4, `tick ${view.tick}`);
+  for (let index = 0; index < 20; index += 1) window.frame(16);
+  assert.equal(view.tick, 10);
+  assert.equal(view.playing, false);
+  assert.equal(model.sent.length, 1, "a finished run asks the kernel for nothing");
+});
+
+test("live: at the end of what it has, the view asks for more ticks", () => {
+  const { window, model, view } = mount();
+  model.emit("msg:custom", ...chunkReply(0, 0, true, walkChunk(10)));
+  view.act("play");
+  window.frame(16);
+  assert.equal(view.tick, 10, "a live page plays on from where it is");
+  const request = model.sent.at(-1);
+  assert.deepEqual(request, { type: "request", page: "page1", from_tick: 10, generation: 0, advance: 60 });
+  window.frame(16);
+  assert.equal(model.sent.length, 2, "one request in flight at a time");
+  model.emit("msg:custom", ...chunkReply(0, 10, true, walkChunk(70, { tickFrom: 10 })));
+  for (let index = 0; index < 10; index += 1) window.frame(16);
+  assert.ok(view.tick > 15, `tick ${view.tick}`);
+  assert.equal(view.store().recording.lastTick, 70);
+});
+
+test("step, reset and the timeline move the playhead without the kernel", () => {
+  const { window, model, view } = mount();
+  model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(10)));
+  view.act("reset");
+  window.frame();
+  assert.equal(view.tick, 0);
+  view.act("step");
+  view.act("step");
+  window.frame();
+  assert.equal(view.player.lastDrawn.tick, 2);
+  view.timeline.value = "7";
+  view.timeline.dispatch("input");
+  window.frame();
+  assert.equal(view.player.lastDrawn.tick, 7);
+  assert.equal(model.sent.length, 1);
+});
+
+test("switching the observer redraws the whole history from it", () => {
+  const { window, model, view } = mount();
+  model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(10)));
+  window.frame();
+  const layer = view.player.layerContext.calls;
+  const cleared = layer.clearRect;
+  model.set("observer_choice", 1);
+  window.frame();
+  assert.equal(view.player.observer, 0);
+  assert.equal(layer.clearRect, cleared + 1, "the trail layer was drawn again");
+  assert.equal(model.sent.length, 1, "no kernel round trip");
+});
+
+test("a recomputation drops everything; chunks of older generations are ignored", () => {
+  const { window, model, view } = mount();
+  model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(10)));
+  model.set("generation", 1);
+  assert.deepEqual(model.sent.at(-1), { type: "request", page: "page1", from_tick: 0, generation: 1, advance: 0 });
+  assert.ok(view.store().recording.empty);
+  model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(10)));
+  assert.ok(view.store().recording.empty, "an old chunk is not taken");
+  model.emit("msg:custom", ...chunkReply(1, 0, false, walkChunk(4)));
+  window.frame();
+  assert.equal(view.store().recording.lastTick, 4);
+});
+
+test("a new revision asks for what is new; a gap asks again from what it has", () => {
+  const { model, view } = mount();
+  model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(5)));
+  model.set("revision", 1);
+  assert.deepEqual(model.sent.at(-1), { type: "request", page: "page1", from_tick: 5, generation: 0, advance: 0 });
+  model.emit("msg:custom", ...chunkReply(0, 8, false, walkChunk(9, { tickFrom: 8 })));
+  assert.equal(model.sent.at(-1).from_tick, 5);
+  assert.equal(view.store().recording.lastTick, 5);
+});
+
+test("chunks may come as base64 text", () => {
+  const { window, model, view } = mount();
+  const text = Buffer.from(new Uint8Array(walkChunk(3))).toString("base64");
+  model.emit("msg:custom", { type: "chunk", page: "page1", generation: 0, tick_from: 0, live: false, errors: ["t1 (tick 2): oops"], data_b64: text }, []);
+  window.frame();
+  assert.equal(view.store().recording.lastTick, 3);
+  assert.match(view.status.textContent, /1 process error: t1 \(tick 2\): oops/);
+});
+
+test("cleanup removes every listener it added", () => {
+  const { el, model, cleanup, view } = mount();
+  assert.ok(model.listenerCount() > 0);
+  const canvas = view.canvas;
+  assert.ok(canvas.listeners.length > 0);
+  cleanup();
+  assert.equal(model.listenerCount(), 0);
+  assert.equal(canvas.listeners.length, 0);
+  assert.equal(view.root.listeners.length, 0);
+  assert.equal(el.children.length, 0);
+});
+
+test("the status line", () => {
+  assert.equal(statusText({ tick: 3, lastTick: 9, live: true, pending: false, errors: [], empty: false }), "tick 3 / 9 · live");
+  assert.equal(statusText({ empty: true, pending: true }), "loading…");
+});

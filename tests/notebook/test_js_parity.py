@@ -1,0 +1,80 @@
+"""The browser player reads and draws what the Python views do: node runs the player's own
+modules on a chunk written by Python, and the results are compared with mwturtle.views."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mwturtle import Project
+from mwturtle.views.layout import page_viewport, turtle_shapes
+from mwturtle.views.observer import observe
+from mwturtle.world.colors import rgb
+
+pytestmark = pytest.mark.skipif(shutil.which("node") is None, reason="node is not installed")
+DUMP = Path(__file__).parents[1] / "js" / "dump_scene.mjs"
+
+E5_WITH_CLEAN = """newturtle "gray setpos [-100 0] pd
+newturtle "black setpos [100 0] pd
+gray, forever [fd 3 rt 4]
+black, forever [fd 10 rt 10]
+"""
+
+
+def dump(recording, tick: int, observer: int | None, tmp_path: Path) -> dict:
+    chunk = tmp_path / "chunk.bin"
+    chunk.write_bytes(recording.to_bytes(0))
+    index = -1 if observer is None else observer
+    result = subprocess.run(
+        ["node", str(DUMP), str(chunk), str(tick), str(index), "640", "480"],
+        check=True,
+        capture_output=True,
+        text=True,
+    )
+    return json.loads(result.stdout)
+
+
+@pytest.fixture(scope="module")
+def e5_recording():
+    project = Project()
+    project.run(E5_WITH_CLEAN, ticks=40)
+    project.run("clean", ticks=25)
+    return project.page.recording
+
+
+@pytest.mark.parametrize("observer", [None, 0, 1])
+@pytest.mark.parametrize("tick", [0, 17, 40, 41, 65])
+def test_the_player_sees_what_the_views_see(e5_recording, tick: int, observer, tmp_path) -> None:
+    scene = observe(e5_recording, tick, observer)
+    seen = dump(e5_recording, tick, observer, tmp_path)
+    assert seen["lastTick"] == e5_recording.last_tick
+    assert seen["to"] - seen["from"] == len(scene.segments)
+    points = np.array(seen["segments"], dtype=np.float64).reshape(-1, 4)
+    expected = np.stack(
+        [scene.segments.x0, scene.segments.y0, scene.segments.x1, scene.segments.y1], axis=1
+    )
+    np.testing.assert_allclose(points, expected.reshape(-1, 4), atol=1e-3)
+    turtles = seen["turtles"]
+    assert [t["turtle"] for t in turtles] == sorted(scene.turtles.turtle.tolist())
+    order = np.argsort(scene.turtles.turtle)
+    np.testing.assert_allclose([t["x"] for t in turtles], scene.turtles.x[order], atol=1e-3)
+    np.testing.assert_allclose([t["y"] for t in turtles], scene.turtles.y[order], atol=1e-3)
+    np.testing.assert_allclose(
+        [t["heading"] for t in turtles], scene.turtles.heading[order], atol=1e-3
+    )
+    shapes = turtle_shapes(scene.turtles, page_viewport(640, 480, 640, 480))
+    assert [shape.turtle for shape in shapes] == [t["turtle"] for t in seen["triangles"]]
+    for shape, triangle in zip(shapes, seen["triangles"], strict=True):
+        np.testing.assert_allclose(triangle["points"], shape.points, atol=1e-3)
+        assert tuple(triangle["fill"]) == shape.fill
+        assert tuple(triangle["outline"]) == shape.outline
+
+
+def test_the_colour_tables_agree(e5_recording, tmp_path) -> None:
+    colors = dump(e5_recording, 0, None, tmp_path)["colors"]
+    assert [tuple(color) for color in colors] == [rgb(tenth / 10) for tenth in range(1400)]

@@ -1,0 +1,181 @@
+"""The %%logo magic: options, persistence across cells, errors without a traceback, the
+line magic, interrupts."""
+
+from __future__ import annotations
+
+import _thread
+import subprocess
+import sys
+
+import pytest
+from IPython.core.error import UsageError
+from IPython.core.interactiveshell import InteractiveShell
+from IPython.utils.capture import capture_output
+
+from mwturtle.errors import LogoError
+from mwturtle.notebook.magic import LogoMagics, error_message, register
+
+E1 = """newturtle "black
+newturtle "gray setpos [100 0]
+gray, pd stick_to "black
+black, forever [right 1]
+"""
+
+
+def run(shell: InteractiveShell, line: str, cell: str | None = None):
+    """Run a magic; give what it printed and displayed."""
+    with capture_output() as captured:
+        if cell is None:
+            shell.run_line_magic("logo", line)
+        else:
+            shell.run_cell_magic("logo", line, cell)
+    return captured
+
+
+def widget_texts(captured) -> list[str]:
+    return [output.data["text/plain"] for output in captured.outputs]
+
+
+def test_load_ext_registers_the_cell_and_line_magic(shell: InteractiveShell) -> None:
+    assert "logo" in shell.magics_manager.magics["cell"]
+    assert "logo" in shell.magics_manager.magics["line"]
+
+
+def test_importing_mwturtle_does_not_import_ipython() -> None:
+    code = "import mwturtle, sys; print('IPython' in sys.modules, 'anywidget' in sys.modules)"
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    )
+    assert result.stdout.split() == ["False", "False"]
+
+
+def test_a_cell_runs_then_ticks_then_shows_the_page(shell: InteractiveShell) -> None:
+    captured = run(shell, "--ticks 90", E1)
+    assert captured.stderr == ""
+    (text,) = widget_texts(captured)
+    assert text.splitlines()[0] == "page page1, tick 90"
+    assert "gray   pos [0 -100]  heading 90" in text
+    widget_view = captured.outputs[0].data["application/vnd.jupyter.widget-view+json"]
+    assert widget_view["model_id"]
+
+
+def test_the_project_persists_across_cells_and_reset_starts_afresh(shell: InteractiveShell) -> None:
+    run(shell, "--quiet", "to double :x\noutput :x * 2\nend")
+    assert run(shell, "--quiet", "print double 21").stdout == "42\n"
+    captured = run(shell, "--quiet --reset", "print double 21")
+    assert "I don't know how to double" in captured.stderr
+
+
+def test_quiet_shows_no_widget_and_printing_is_kept(shell: InteractiveShell) -> None:
+    captured = run(shell, "--quiet", 'print "hello')
+    assert captured.stdout == "hello\n"
+    assert captured.outputs == []
+
+
+def test_projects_are_separate(shell: InteractiveShell) -> None:
+    run(shell, "--quiet --project a", 'make "x 1')
+    captured = run(shell, "--quiet --project b", "print :x")
+    assert "x has no value" in captured.stderr
+    assert run(shell, "--quiet --project a", "print :x").stdout == "1\n"
+
+
+def test_page_option_runs_on_that_page(shell: InteractiveShell, magics: LogoMagics) -> None:
+    captured = run(shell, "--page moon --ticks 2", 'newturtle "rock')
+    assert widget_texts(captured)[0].startswith("page moon, tick 2")
+    project = magics.project()
+    assert set(project.world.pages) == {"page1", "moon"}
+    assert project.world.page.name == "moon"
+
+
+def test_observer_option_shows_the_page_from_a_turtle(shell: InteractiveShell) -> None:
+    captured = run(shell, "--ticks 10 --observer gray", E1)
+    assert widget_texts(captured)[0].splitlines()[0] == "page page1, tick 10, seen from gray"
+    with pytest.raises(Exception, match="no turtle named nobody"):
+        shell.run_cell_magic("logo", "--observer nobody", "print 1")
+
+
+def test_bad_options_are_a_short_usage_error(shell: InteractiveShell) -> None:
+    with pytest.raises(UsageError, match="--ticks"):
+        shell.run_cell_magic("logo", "--ticks many", "print 1")
+
+
+def test_a_logo_error_is_a_message_with_line_caret_and_procedure(shell: InteractiveShell) -> None:
+    captured = run(shell, "", 'print "before\nfd 10 foo 3\nprint "after')
+    assert captured.stdout == "before\n"
+    assert captured.stderr == "I don't know how to foo\nline 2: fd 10 foo 3\n              ^\n"
+    assert "Traceback" not in captured.stderr
+    assert captured.outputs == [], "no widget after an error"
+
+
+def test_an_error_in_a_procedure_shows_the_cell_that_defined_it(shell: InteractiveShell) -> None:
+    run(shell, "--quiet", "to square :side\n  repeat 4 [fd :side rt 90]\n  fd :nothing\nend")
+    captured = run(shell, "--quiet", "square 10")
+    lines = captured.stderr.splitlines()
+    assert lines[0] == "nothing has no value in square"
+    assert lines[1] == "line 3:   fd :nothing"
+    assert lines[2].index("^") == len("line 3:   fd "), "under the start of :nothing"
+
+
+def test_error_message_without_a_known_line() -> None:
+    error = LogoError("custom", text="oops")
+    assert error_message(error, "fd 1") == "oops"
+    located = LogoError("custom", text="oops", line=7, column=2)
+    assert error_message(located, "fd 1") == "oops\nline 7, column 2"
+
+
+def test_process_errors_are_reported_in_the_cell(shell: InteractiveShell) -> None:
+    captured = run(shell, "--ticks 3 --quiet", 'newturtle "t forever [fd :nowhere]')
+    assert "t (tick 1): " in captured.stdout
+    assert "nowhere has no value" in captured.stdout
+
+
+def test_line_magic_runs_logo_and_stops_processes(
+    shell: InteractiveShell, magics: LogoMagics
+) -> None:
+    run(shell, "--quiet --ticks 2", E1)
+    assert run(shell, 'print "hi').stdout == "hi\n"
+    page = magics.project().page
+    assert page.scheduler.alive
+    run(shell, "stop")
+    assert not page.scheduler.alive
+    shown = run(shell, "view")
+    assert widget_texts(shown)[0].startswith("page page1, tick 2")
+    run(shell, "reset")
+    assert magics.project().page.turtles == {}
+
+
+def test_an_interrupt_stops_the_cell_and_leaves_the_project_usable(shell: InteractiveShell) -> None:
+    def interrupt(text: str) -> None:
+        if text == "go\n":
+            _thread.interrupt_main()  # as the kernel's interrupt does: SIGINT to the main thread
+
+    magics = register(shell)
+    project = magics.project()
+    project.run('newturtle "t')
+    # The interrupt lands while the endless loop runs (right after its first print).
+    original = LogoMagics._run
+
+    def run_with_hook(self, workspace, source, arguments):
+        interpreter = workspace.project.interpreter
+        result = None
+        writer = interpreter.write
+
+        def write(text: str) -> None:
+            writer(text)
+            interrupt(text)
+
+        interpreter.write = write  # type: ignore[method-assign]
+        try:
+            result = original(self, workspace, source, arguments)
+        finally:
+            interpreter.write = writer  # type: ignore[method-assign]
+        return result
+
+    LogoMagics._run = run_with_hook  # type: ignore[method-assign]
+    try:
+        captured = run(shell, "--quiet", 'print "go\nrepeat 1e9 [fd 0]')
+    finally:
+        LogoMagics._run = original  # type: ignore[method-assign]
+    assert "Stopped!" in captured.stderr
+    assert "Traceback" not in captured.stderr
+    assert run(shell, "--quiet", "print 1 + 1").stdout == "2\n"
