@@ -277,8 +277,9 @@ class Interpreter(Environment):
         procedure = self.procedures.get(name)
         if procedure is None:
             raise LogoError("dont_know", name=name)
-        if not procedure.arity.admits(len(arguments)):
-            few = len(arguments) < procedure.arity.minimum
+        wanted = len(procedure.definition.inputs)  # a procedure takes a fixed number
+        if len(arguments) != wanted:
+            few = len(arguments) < wanted
             raise LogoError("not_enough_inputs" if few else "too_many_inputs", name=name)
         # Looked up at each call: the first call replaces the entry with the compiled code.
         return self.namespace[_procedure_key(name)](*arguments)

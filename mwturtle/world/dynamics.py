@@ -113,21 +113,21 @@ class Dynamics:
     def __call__(self, page: Page) -> None:
         """Moves the page's turtles one tick under the field (or drifting without one)."""
         has_field = self._has_field()
-        bodies: list[Turtle] = []
-        pulled: list[bool] = []  # whether the field acts on the body (not fixed)
-        for turtle in page.turtles.values():
-            if has_field and not turtle.fixed:
-                bodies.append(turtle)
-                pulled.append(True)
-            elif turtle.velocity != ZERO:
-                bodies.append(turtle)
-                pulled.append(False)
-        if not bodies:
-            return
         if not has_field:
-            for turtle in bodies:
-                vx, vy = turtle.velocity
-                page.move(turtle, turtle.pose.moved_to(turtle.pose.x + vx, turtle.pose.y + vy))
+            for turtle in list(page.turtles.values()):
+                if turtle.velocity != ZERO:
+                    vx, vy = turtle.velocity
+                    pose = turtle.pose
+                    page.move(turtle, pose.moved_to(pose.x + vx, pose.y + vy))
+            return
+        # Fixed turtles that move are bodies too (with no acceleration), so that trial
+        # states (Verlet, RK4) and sub-steps move them along with the others.
+        bodies = [
+            turtle
+            for turtle in page.turtles.values()
+            if not turtle.fixed or turtle.velocity != ZERO
+        ]
+        if not bodies:
             return
         world = self.runtime.world
         previous_owner = world.current_owner()
@@ -136,7 +136,7 @@ class Dynamics:
         # `wait` in field would run the clock from inside a tick: it is refused, as in `ask`.
         runtime.in_process = True
         try:
-            evaluate = functools.partial(self._accelerations, page, bodies, pulled)
+            evaluate = functools.partial(self._accelerations, page, bodies)
             step = {"euler": _euler, "verlet": _verlet, "rk4": _rk4}[self.integrator]
             step(page, bodies, evaluate, 1.0 / self.substeps, self.substeps)
         finally:
@@ -148,7 +148,7 @@ class Dynamics:
         procedure = self.runtime.procedures.get(FIELD)
         if procedure is None:
             return False
-        if procedure.arity.default != 0:
+        if procedure.definition.inputs:
             raise LogoError(
                 "custom",
                 text="field must take no inputs: it is called for each turtle, that turtle"
@@ -156,15 +156,15 @@ class Dynamics:
             )
         return True
 
-    def _accelerations(self, page: Page, bodies: list[Turtle], pulled: list[bool]) -> list[Vector]:
+    def _accelerations(self, page: Page, bodies: list[Turtle]) -> list[Vector]:
         """Gives the field's value for every body, all from the same state ([0 0] for a
         fixed one)."""
         runtime = self.runtime
         world = runtime.world
         call = runtime.call_procedure
         accelerations = []
-        for turtle, is_pulled in zip(bodies, pulled, strict=True):
-            if not is_pulled:
+        for turtle in bodies:
+            if turtle.fixed:
                 accelerations.append(ZERO)
                 continue
             world.set_current_owner(turtle)
@@ -207,12 +207,12 @@ def _evaluate_at(bodies: list[Turtle], trial: list[State], evaluate: Any) -> lis
 def _euler(page: Page, bodies: list[Turtle], evaluate: Any, h: float, steps: int) -> None:
     """Semi-implicit (symplectic) Euler: v <- v + a h, then pos <- pos + v h."""
     for _ in range(steps):
-        results = []
         for turtle, (ax, ay) in zip(bodies, evaluate(), strict=True):
             vx, vy = turtle.velocity
             vx, vy = vx + ax * h, vy + ay * h
-            results.append(((turtle.pose.x + vx * h, turtle.pose.y + vy * h), (vx, vy)))
-        _advance(page, bodies, results)
+            turtle.velocity = (vx, vy)
+            pose = turtle.pose
+            page.move(turtle, pose.moved_to(pose.x + vx * h, pose.y + vy * h))
 
 
 def _verlet(page: Page, bodies: list[Turtle], evaluate: Any, h: float, steps: int) -> None:
