@@ -25,7 +25,7 @@ MESSAGES: dict[str, str] = {
     "divide_by_zero": "{name} can't divide by zero",
     "stack_overflow": "Stack overflow (too many procedure calls inside each other)",
     "output_outside": "Can only use {name} inside a procedure",
-    "to_inside": "Can't use to inside a procedure",
+    "to_inside": "to must be the first word of a line",
     "to_without_end": "to {name} has no matching end",
     "end_without_to": "end without to",
     "bad_to": "to doesn't like {value} as input",

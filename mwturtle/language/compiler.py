@@ -226,8 +226,12 @@ class Compiler:
             # own list, which the scheduler swaps out and back in around each suspension.
             fb.emit("_saved = _RT.bindings")
             fb.emit("_mark = len(_saved)")
+        elif uses_locals:
+            # Listed on the runtime too, for `let`/`local` given lists built at run time.
+            fb.emit("_saved = []")
+            fb.emit("_RT.local_frames.append(_saved)")
         else:
-            fb.emit("_saved = []" if uses_locals else "_saved = None")
+            fb.emit("_saved = None")
         for index, variable in enumerate(inputs):
             fb.emit(f"if a{index} is None: _no_input({name!a}, {variable!a})")
             if generator:
@@ -250,6 +254,7 @@ class Compiler:
             fb.emit("_restore(V, _saved, _mark)")
         else:
             if uses_locals:
+                fb.emit("_RT.local_frames.pop()")
                 fb.emit("_restore(V, _saved)")
             # Restored last-bound first, so a name given twice ends with its outer value.
             for index, variable in reversed(list(enumerate(inputs))):
@@ -261,21 +266,34 @@ class Compiler:
         return fb.finish(self.namespace, name, function_name)
 
     def compile_list(
-        self, tokens: Sequence[n.Token], *, toplevel: bool = False, generator: bool = False
+        self,
+        tokens: Sequence[n.Token],
+        *,
+        toplevel: bool = False,
+        generator: bool = False,
+        commands: bool = False,
     ) -> Callable:
         """Gives a function of no inputs running the instructions; it gives back the value of
         the last instruction when that is an expression (so `run` can output it). With
-        `generator`, a generator function for a process body that may `wait`."""
+        `commands`, every instruction must be a command (a process body: a value left over
+        is an error at its place); with `generator`, also a generator function that
+        suspends at `wait`."""
+        commands = commands or generator or toplevel
         context = Context("toplevel" if toplevel else "list", generator=generator)
         trees = treeify(tokens, self.environment.arity_of)
         function_name = "logo_list"
         fb = FunctionBuilder(f"def {function_name}():")
         fb.emit("V = _V")
-        fb.emit("_saved = _RT.bindings" if generator else "_saved = _RT.toplevel_saved")
+        if generator:
+            fb.emit("_saved = _RT.bindings")
+        elif _binds_locals(tokens):
+            fb.emit("_saved = _RT.local_target()")
+        else:
+            fb.emit("_saved = None")
         if generator:
             # A body that turns out not to yield must still be a generator.
             fb.emit("if False: yield")
-        if trees and not toplevel and self._is_expression(trees[-1]):
+        if trees and not commands and self._is_expression(trees[-1]):
             self.statements(fb, context, trees[:-1])
             fb.emit(build(["return ", self.raw_value(fb, context, trees[-1])]))
         else:

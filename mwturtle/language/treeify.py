@@ -194,7 +194,8 @@ class _Treeifier:
             raise _fault(word, "end_without_to")
         arity = self.arity_of(name)
         if arity is None:
-            raise _fault(word, "dont_know", hint=self._dash_hint(name), name=name)
+            hint_text = self._dash_hint(name) or self._variable_hint(name)
+            raise _fault(word, "dont_know", hint=hint_text, name=name)
         args: list[n.Token] = []
         if parenthesised:
             while True:

@@ -36,7 +36,9 @@ def parse_number(word: str) -> int | float | None:
         return None
     if "." in word or "e" in word or "E" in word:
         return float(word)
-    return int(word)
+    whole = int(word)
+    # Integers are 64-bit, as in UCBLogo: a longer one is read as a float.
+    return whole if -(2**63) <= whole < 2**63 else float(word)
 
 
 def as_number(value: Value) -> int | float | None:

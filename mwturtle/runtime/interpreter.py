@@ -86,7 +86,11 @@ class Interpreter(Environment):
         self.random = random.Random(seed)
         self.repcount = -1
         self.last_error: LogoError | None = None
+        # Values hidden by `local`/`let` typed in a cell: never restored, as in UCBLogo a
+        # top-level local is in effect a global.
         self.toplevel_saved: list[tuple[str, Any]] = []
+        # The saved-values lists of the running procedures that use `local`/`let`.
+        self.local_frames: list[list[tuple[str, Any]]] = []
         # Bindings made by generator-mode code: the running process's own list.
         self.main_bindings: list[tuple[str, Any]] = []
         self.bindings = self.main_bindings
@@ -161,6 +165,7 @@ class Interpreter(Environment):
             namespace[python_name("G_", name)] = self._compile_generator_on_first_call(name)
         self._compiled_lists: dict[tuple, Callable[[], Any]] = {}
         self._compiled_generators: dict[tuple, Callable[[], Any]] = {}
+        self._compiled_commands: dict[tuple, Callable[[], Any]] = {}
         self._waiting_procedures: frozenset[str] | None = None
 
     def _compile_on_first_call(self, name: str) -> Callable[..., Any]:
@@ -251,6 +256,14 @@ class Interpreter(Environment):
             self._compiled_lists[value] = function
         return function
 
+    def compiled_commands(self, value: tuple) -> Callable[[], Any]:
+        """Gives the function that runs a list of commands, a process body (cached)."""
+        function = self._compiled_commands.get(value)
+        if function is None:
+            function = self.compiler.compile_list(self._tokens_of(value), commands=True)
+            self._compiled_commands[value] = function
+        return function
+
     def compiled_generator(self, value: tuple) -> Callable[[], Any]:
         """Gives the generator function that runs a list in a process, suspending at wait."""
         function = self._compiled_generators.get(value)
@@ -289,9 +302,16 @@ class Interpreter(Environment):
         if result is not None:
             _dont_say(result)
 
+    def local_target(self) -> list[tuple[str, Any]]:
+        """Gives where `local` and `let` note the values they hide: the running procedure's
+        list, a process's bindings, or the cell's (top-level locals then act as globals)."""
+        if self.local_frames:
+            return self.local_frames[-1]
+        return self.bindings if self.in_process else self.toplevel_saved
+
     def make_local(self, name: str) -> None:
-        """`local` outside compiled code: the variable belongs to the cell."""
-        make_local(self.variables, self.toplevel_saved, name)
+        """`local` given a name only known at run time."""
+        make_local(self.variables, self.local_target(), name)
 
     def run_let(self, bindings: tuple) -> None:
         """`let` with a list built at run time: compile `let [...]` as a one-line list."""
@@ -337,6 +357,7 @@ class Interpreter(Environment):
             raise self.as_logo_error(failure) from None
         finally:
             self._run_depth = 0
+            self.local_frames.clear()
             sys.setrecursionlimit(previous_limit)
 
     def as_logo_error(self, failure: BaseException) -> LogoError:

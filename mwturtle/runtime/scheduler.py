@@ -92,7 +92,7 @@ class Scheduler:
         runtime = self.runtime
         waits = runtime.list_may_wait(body)
         if kind == "forever" and not waits:
-            process.step_plain = runtime.compiled_list(body)
+            process.step_plain = runtime.compiled_commands(body)
             process.generation = runtime.generation
         elif kind == "when":
             assert condition is not None
@@ -125,7 +125,7 @@ class Scheduler:
             if process.step_plain is not None:
                 if process.generation != runtime.generation:
                     # Procedures were defined since: compile the body again (new arities).
-                    process.step_plain = runtime.compiled_list(process.body)
+                    process.step_plain = runtime.compiled_commands(process.body)
                     process.generation = runtime.generation
                 runtime.check_result(process.step_plain())
                 process.wake_tick = tick + 1
@@ -163,6 +163,12 @@ class Scheduler:
                 stopped += 1
         return stopped
 
+    def stop_owned_by(self, owner: Any) -> None:
+        """Stops the processes of one turtle (it is being removed)."""
+        for process in self.processes:
+            if process.owner is owner:
+                process.alive = False
+
     def stop_all(self) -> None:
         """Stops every process."""
         for process in self.processes:
@@ -174,14 +180,26 @@ def _body_loop(runtime: Any, kind: str, body: tuple, waits: bool, period: int) -
     """The generator of a launch/every/forever process: run the body, sleep, again. The
     body's code is looked up each time (a cached lookup), so redefinitions take effect."""
     while True:
+        waited = False
         if waits:
-            result = yield from runtime.compiled_generator(body)()
+            pass_through = runtime.compiled_generator(body)()
+            try:
+                sleep = next(pass_through)
+                while True:
+                    waited = True
+                    yield sleep
+                    sleep = next(pass_through)
+            except StopIteration as finished:
+                result = finished.value
         else:
-            result = runtime.compiled_list(body)()
+            result = runtime.compiled_commands(body)()
         runtime.check_result(result)
         if kind == "launch":
             return
-        yield period
+        # A forever pass that waited has yielded already: the next pass starts as it wakes,
+        # so `forever [fd 10 wait 1]` moves every 6 ticks, not 7.
+        if kind == "every" or not waited:
+            yield period
 
 
 def _when(runtime: Any, condition: tuple, body: tuple) -> Iterator[int]:
@@ -191,6 +209,6 @@ def _when(runtime: Any, condition: tuple, body: tuple) -> Iterator[int]:
     while True:
         now_true = truth(runtime.compiled_list(condition)(), "when")
         if now_true and not was_true:
-            runtime.check_result(runtime.compiled_list(body)())
+            runtime.check_result(runtime.compiled_commands(body)())
         was_true = now_true
         yield 1

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..errors import LogoError
+from ..errors import LogoError, hint
 from ..language.values import Value
 
 UNBOUND: Any = object()  # what a binding hid when the name had no value before
@@ -21,6 +21,11 @@ class Variables(dict):
     __slots__ = ()
 
     def __missing__(self, name: str) -> Value:
+        left, dash, right = name.partition("-")
+        if dash and left in self:
+            # `:x-1` is the variable "x-1": a - between letters is part of a name.
+            raise LogoError("no_value", name=name, hint=hint("dash_in_name", left=f":{left}",
+                                                            right=right))
         raise LogoError("no_value", name=name)
 
 

@@ -112,6 +112,7 @@ class Page:
         turtle.detach()
         if self.observer is turtle:
             self.set_observer(None)
+        self.scheduler.stop_owned_by(turtle)
         del self.turtles[turtle.name]
         self.flush()
         self._recording.remove_turtle(turtle.index, tick=self.tick)
@@ -122,6 +123,8 @@ class Page:
     def move(self, turtle: Turtle, new_pose: Pose, turn: float = 0.0) -> None:
         """Moves a turtle on its plane to `new_pose`, turning by `turn` degrees on the way
         (the turn decides how its passengers sweep), and draws every pen that moves."""
+        if self.mode == "fence" and turtle.carrier is None:
+            self._check_fence(turtle, new_pose)
         carried = turtle.carried()
         pens = [t for t in (turtle, *carried) if t.pen_down]
         if not pens:
@@ -202,13 +205,21 @@ class Page:
             )
         return pieces
 
+    def _on_page(self, position: tuple[float, float]) -> bool:
+        x, y = position
+        half_w, half_h = self.width / 2, self.height / 2
+        return -half_w <= x < half_w and -half_h <= y < half_h
+
+    def _check_fence(self, turtle: Turtle, new_pose: Pose) -> None:
+        """In fence mode a move that would leave the page is refused: the turtle stays."""
+        if not self._on_page(turtle.placement.apply(new_pose.position)):
+            raise LogoError("custom", text=f"{turtle.name} hit the fence")
+
     def _keep_on_page(self, turtle: Turtle) -> None:
         x, y = turtle.page_pose().position
-        half_w, half_h = self.width / 2, self.height / 2
-        if -half_w <= x < half_w and -half_h <= y < half_h:
+        if self.mode != "wrap" or self._on_page((x, y)):
             return
-        if self.mode == "fence":
-            raise LogoError("custom", text=f"{turtle.name} hit the fence")
+        half_w, half_h = self.width / 2, self.height / 2
         wrapped_x = (x + half_w) % self.width - half_w
         wrapped_y = (y + half_h) % self.height - half_h
         on_plane = turtle.placement.apply_inverse((wrapped_x, wrapped_y))

@@ -23,8 +23,9 @@ class World:
         self.runtime = runtime
         self.make_recording = make_recording
         self.pages: dict[str, Page] = {}
-        self.page = self.new_page("page1")
         self._current: dict[str, Turtle | None] = {}
+        self._latest: dict[str, Turtle] = {}  # the last turtle talked to, per page
+        self.page = self.new_page("page1")
 
     # --- what the runtime asks -------------------------------------------------------------
 
@@ -45,6 +46,8 @@ class World:
 
     def set_current_owner(self, turtle: Turtle | None) -> None:
         self._current[self.page.name] = turtle
+        if turtle is not None:
+            self._latest[self.page.name] = turtle
 
     # --- pages and turtles -----------------------------------------------------------------
 
@@ -67,13 +70,19 @@ class World:
         return page
 
     def current_turtle(self) -> Turtle:
-        """Gives the turtle being talked to; on a page without turtles, makes t1."""
+        """Gives the turtle being talked to. Code that talks to nobody yet (a process
+        started on an empty page) talks to the page's latest turtle; on a page without
+        turtles, the first turtle command makes t1."""
         turtle = self.current_owner()
         if turtle is not None and self.page.turtles.get(turtle.name) is turtle:
             return turtle
-        if not self.page.turtles:
+        if turtle is None and self.page.turtles:
+            turtle = self._latest.get(self.page.name)
+            if turtle is None or self.page.turtles.get(turtle.name) is not turtle:
+                turtle = next(reversed(self.page.turtles.values()))
+        elif turtle is None:
             turtle = self.page.new_turtle("t1")
         else:
-            raise LogoError("custom", text="no turtle is being talked to: use talkto \"name")
+            raise LogoError("custom", text=f"{turtle.name} is not on this page any more")
         self.set_current_owner(turtle)
         return turtle

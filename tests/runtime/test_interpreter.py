@@ -147,3 +147,31 @@ def test_printed_text_before_an_error_is_kept_on_the_error(project: Project) -> 
 def test_random_is_seeded_per_project() -> None:
     draws = "repeat 5 [type random 100 type \"|,|] print []".replace('"|,|', '",')
     assert Project().run(draws) == Project().run(draws)
+
+
+def test_let_and_local_with_lists_built_at_run_time_belong_to_the_procedure(
+    project: Project,
+) -> None:
+    project.run(
+        'make "c 1 make "n "k\nto f\nlet (list "c 4)\nlocal :n make "k 9\nprint :c + :k\nend'
+    )
+    assert project.run('f print :c print name? "k') == "13\n1\nfalse\n"
+
+
+def test_integers_become_floats_past_64_bits_whichever_way_they_are_made(
+    project: Project,
+) -> None:
+    assert project.run("print 9223372036854775807 + 1") == "9.22337203685478e+18\n"
+    assert project.run("print sum 9223372036854775807 1") == "9.22337203685478e+18\n"
+    assert project.run("print 99999999999999999999") == "1e+20\n"
+    assert project.run("print 9223372036854775807 - 1") == "9223372036854775806\n"
+
+
+def test_hints_for_a_dash_in_a_name_and_a_missing_colon(project: Project) -> None:
+    with pytest.raises(LogoError) as caught:
+        project.run('make "x 3 print :x-1')
+    assert caught.value.hint == "a - between letters is part of a name; write :x - 1 to subtract"
+    project.run("to f :n\nprint n\nend")
+    with pytest.raises(LogoError) as caught:
+        project.run("f 1")
+    assert str(caught.value) == "I don't know how to n in f (did you mean :n ?)"

@@ -143,3 +143,29 @@ def test_a_running_process_uses_a_procedure_redefined_in_a_later_cell() -> None:
     project.run('to step :k\nmake "n :n + :k\nend')
     out = project.run("", ticks=1)
     assert "not enough inputs to step" in out
+
+
+def test_wait_in_the_last_instruction_of_a_process_body() -> None:
+    project = Project()
+    project.run('make "n 0 forever [make "n :n + 1 if "true [wait 1]]', ticks=13)
+    assert project.run("print :n") == "3\n"
+
+
+def test_processes_started_before_any_turtle_drive_the_one_the_first_makes() -> None:
+    project = Project()
+    out = project.run("forever [fd 1] forever [rt 1]", ticks=2)
+    assert out == ""
+    assert project.run("show turtles print ycor print heading") == "[t1]\n1.99984769515639\n2\n"
+
+
+def test_removing_a_turtle_stops_its_processes() -> None:
+    project = Project()
+    project.run('newturtle "a forever [fd 1] remove "a', ticks=5)
+    assert project.run("show turtles") == "[]\n"
+    assert not project.page.scheduler.alive
+
+
+def test_a_process_error_is_located_in_its_list() -> None:
+    project = Project()
+    out = project.run('newturtle "a\nforever [fd 1 3]', ticks=1)
+    assert out == "a (tick 1): line 2, column 15: You don't say what to do with 3\n"

@@ -114,3 +114,8 @@ def test_turtle_state_is_readable_from_python(project: Project) -> None:
     assert gray.pose.position == (3.0, 4.0)
     assert gray.page_pose().heading == pytest.approx(30.0)
     assert (gray.pen, gray.color, gray.visible) == ("down", 105.0, True)
+
+
+def test_a_move_through_the_fence_is_refused_and_the_turtle_stays(project: Project) -> None:
+    out = project.run("fence fd 100 carefully [fd 250] [print errormessage] show pos")
+    assert out == "t1 hit the fence\n[0 100]\n"

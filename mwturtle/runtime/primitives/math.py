@@ -52,9 +52,9 @@ def _fit(result: int | float) -> int | float:
 def _slow(op: str, a: Value, b: Value) -> int | float:
     x, y = number(op, a), number(op, b)
     if op == "+":
-        return x + y
+        return _fit(x + y)
     if op == "-":
-        return x - y
+        return _fit(x - y)
     if op == "*":
         return _fit(x * y)
     return op_div(x, y)
@@ -65,7 +65,12 @@ def op_add(a: Any, b: Any) -> Any:
         result = a + b
     except TypeError:
         return _slow("+", a, b)
-    if result.__class__ is int or result.__class__ is float:
+    if result.__class__ is int:
+        # Literal bounds, not _INT64: a constant is cheaper than a global on this hot path.
+        if -9223372036854775808 <= result <= 9223372036854775807:
+            return result
+        return float(result)
+    if result.__class__ is float:
         return result
     return _slow("+", a, b)
 
@@ -75,7 +80,12 @@ def op_sub(a: Any, b: Any) -> Any:
         result = a - b
     except TypeError:
         return _slow("-", a, b)
-    if result.__class__ is int or result.__class__ is float:
+    if result.__class__ is int:
+        # Literal bounds, not _INT64: a constant is cheaper than a global on this hot path.
+        if -9223372036854775808 <= result <= 9223372036854775807:
+            return result
+        return float(result)
+    if result.__class__ is float:
         return result
     return _slow("-", a, b)
 
@@ -183,7 +193,7 @@ def sum_(*values: Value) -> int | float:
 @primitive("difference", arity=(2, 2, 2))
 def difference(a: Value, b: Value) -> int | float:
     """difference a b: a minus b. Infix: a - b."""
-    return number("difference", a) - number("difference", b)
+    return _fit(number("difference", a) - number("difference", b))
 
 
 @primitive("product", arity=(0, 2, -1))
@@ -230,7 +240,7 @@ def modulo(a: Value, b: Value) -> int | float:
 @primitive("minus", arity=(1, 1, 1))
 def minus(a: Value) -> int | float:
     """minus a: the negative of a (minus 3 + 4 is -7; - 3 + 4 is 1)."""
-    return -number("minus", a)
+    return _fit(-number("minus", a))
 
 
 @primitive("abs", arity=(1, 1, 1))
