@@ -144,7 +144,7 @@ def browser() -> Iterator[Any]:
     """Debian's chromium, headless, through Playwright (never `playwright install`)."""
     executable = chromium_path()
     try:
-        from playwright.sync_api import sync_playwright
+        from playwright.sync_api import sync_playwright  # noqa: PLC0415 - a failure, not a skip
     except ImportError:
         pytest.fail("playwright is missing: pip install -e '.[test]'")
     with sync_playwright() as playwright:

@@ -45,7 +45,8 @@ PIXELS = """(index) => {
   for (let i = 0; i < data.length; i += 4) {
     if (data[i] < 235 || data[i + 1] < 235 || data[i + 2] < 235) {
       const p = i / 4;
-      points.push([p % canvas.width, Math.floor(p / canvas.width), data[i], data[i + 1], data[i + 2]]);
+      const [x, y] = [p % canvas.width, Math.floor(p / canvas.width)];
+      points.push([x, y, data[i], data[i + 1], data[i + 2]]);
     }
   }
   return {width: canvas.width, height: canvas.height, points};
@@ -87,7 +88,9 @@ def kernel_says(page: Any, code: str) -> str:
              const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
              let text = '';
              const future = kernel.requestExecute({code, silent: false, store_history: false});
-             future.onIOPub = (m) => { if (m.header.msg_type === 'stream') text += m.content.text; };
+             future.onIOPub = (m) => {
+               if (m.header.msg_type === 'stream') text += m.content.text;
+             };
              await future.done; return text; }""",
         code,
     )
