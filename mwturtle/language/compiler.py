@@ -21,16 +21,14 @@ Namespace names the generated code expects: ``_V`` the variables, ``_RT`` the ru
 
 from __future__ import annotations
 
-import itertools
 import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from types import CodeType, TracebackType
 from typing import Any
 
-from ..errors import LogoError
 from . import nodes as n
+from .sourcemap import Expr, FunctionBuilder, build
 from .treeify import Arity, treeify
 
 # The Python function behind each infix operator; comparisons also have a bool form.
@@ -86,80 +84,6 @@ class Environment:
 def python_name(prefix: str, name: str) -> str:
     """Gives the identifier of a procedure in the namespace (`v-sum` → ``U_v_2d_sum``)."""
     return prefix + re.sub(r"\W", lambda m: f"_{ord(m.group()):x}_", name)
-
-
-# --- source with spans ---------------------------------------------------------------------
-
-
-@dataclass
-class Expr:
-    """Python expression text, and the spans of the Logo nodes it was made from."""
-
-    text: str
-    spans: list[tuple[int, int, n.Token]] = field(default_factory=list)
-
-
-def build(parts: Sequence[str | Expr], node: n.Token | None = None) -> Expr:
-    """Gives the concatenation of parts, child spans shifted, plus a span for node."""
-    text_parts: list[str] = []
-    spans: list[tuple[int, int, n.Token]] = []
-    offset = 0
-    for part in parts:
-        if isinstance(part, Expr):
-            spans.extend((start + offset, end + offset, nd) for start, end, nd in part.spans)
-            text_parts.append(part.text)
-            offset += len(part.text)
-        else:
-            text_parts.append(part)
-            offset += len(part)
-    text = "".join(text_parts)
-    if node is not None and node.line:
-        spans.append((0, len(text), node))
-    return Expr(text, spans)
-
-
-@dataclass
-class SourceMap:
-    """For one generated function: the Logo nodes of each Python line, and its procedure."""
-
-    procedure: str | None
-    lines: dict[int, list[tuple[int, int, n.Token]]]
-
-
-_SOURCE_MAPS: dict[str, SourceMap] = {}
-_COUNTER = itertools.count()
-
-
-class FunctionBuilder:
-    """Collects the lines of one generated function with their spans."""
-
-    def __init__(self, header: str) -> None:
-        self.lines: list[str] = [header]
-        self.spans: dict[int, list[tuple[int, int, n.Token]]] = {}
-        self.depth = 1
-        self.temporaries = itertools.count()
-
-    def emit(self, code: str | Expr, node: n.Token | None = None) -> None:
-        expr = code if isinstance(code, Expr) else Expr(code)
-        indent = "    " * self.depth
-        line_number = len(self.lines) + 1
-        spans = [(s + len(indent), e + len(indent), nd) for s, e, nd in expr.spans]
-        if node is not None and node.line:
-            spans.append((len(indent), len(indent) + len(expr.text), node))
-        if spans:
-            self.spans[line_number] = spans
-        self.lines.append(indent + expr.text)
-
-    def temporary(self, stem: str) -> str:
-        return f"_{stem}{next(self.temporaries)}"
-
-    def finish(self, namespace: dict, procedure: str | None, name: str) -> Callable:
-        filename = f"<logo:{next(_COUNTER)}:{procedure or 'top'}>"
-        source = "\n".join(self.lines) + "\n"
-        code = compile(source, filename, "exec")
-        _SOURCE_MAPS[filename] = SourceMap(procedure, self.spans)
-        exec(code, namespace)  # the source is ours: generated from the tree just above
-        return namespace.pop(name)
 
 
 # --- the compiler ----------------------------------------------------------------------------
@@ -485,44 +409,3 @@ def _let_names(body: Sequence[n.Token]) -> frozenset[str]:
             if isinstance(following, n.ListLiteral):
                 names.update(str(word).lower() for word in following.value[0::2])
     return frozenset(names)
-
-
-# --- from a Python failure back to the Logo source --------------------------------------------
-
-
-def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
-    """Fills in line, column and procedure from the innermost generated frame."""
-    innermost: tuple[CodeType, int] | None = None
-    while traceback is not None:
-        code = traceback.tb_frame.f_code
-        if code.co_filename in _SOURCE_MAPS:
-            innermost = (code, traceback.tb_lasti)
-        traceback = traceback.tb_next
-    if innermost is None:
-        return error
-    code, last_instruction = innermost
-    source_map = _SOURCE_MAPS[code.co_filename]
-    positions = list(code.co_positions())
-    index = last_instruction // 2
-    if index >= len(positions):
-        return error
-    line, _end_line, start, end = positions[index]
-    best: n.Token | None = None
-    best_width = None
-    for span_start, span_end, node in source_map.lines.get(line or -1, []):
-        if start is None or end is None:
-            break
-        if span_start <= start and end <= span_end:
-            width = span_end - span_start
-            if best_width is None or width < best_width:
-                best, best_width = node, width
-    if best is None:
-        candidates = source_map.lines.get(line or -1, [])
-        if candidates:
-            best = max(candidates, key=lambda span: span[1] - span[0])[2]
-    if best is not None:
-        error.node = best  # type: ignore[attr-defined]
-        error.locate(best.line, best.column, source_map.procedure)
-    else:
-        error.locate(None, None, source_map.procedure)
-    return error

@@ -8,7 +8,8 @@ runtime primitive of the same name, which compiles the list when it runs.
 from __future__ import annotations
 
 from . import nodes as n
-from .compiler import Compiler, Context, Expr, FunctionBuilder, build, special_form
+from .compiler import Compiler, Context, special_form
+from .sourcemap import Expr, FunctionBuilder, build
 from .treeify import let_pairs
 
 

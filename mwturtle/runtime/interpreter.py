@@ -24,11 +24,11 @@ from ..language.compiler import (
     OutputSignal,
     PrimitiveInfo,
     StopSignal,
-    locate,
     python_name,
 )
 from ..language.definitions import Definition, split_definitions
 from ..language.reader import read, tokens_of_value
+from ..language.sourcemap import locate
 from ..language.treeify import Arity
 from ..language.values import Value, show_form
 from .primitives import Primitive, all_primitives

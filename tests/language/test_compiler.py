@@ -5,8 +5,9 @@ from __future__ import annotations
 import pytest
 
 from mwturtle import LogoError
-from mwturtle.language.compiler import _SOURCE_MAPS, python_name
+from mwturtle.language.compiler import python_name
 from mwturtle.language.reader import read
+from mwturtle.language.sourcemap import _SOURCE_MAPS
 from mwturtle.runtime.interpreter import Interpreter
 
 
