@@ -56,6 +56,9 @@ class Page:
         self.mode = "window"
         self.background = WHITE
         self.observer: Turtle | None = None
+        # Who the running code talks to on this page, and the last turtle talked to.
+        self.current: Turtle | None = None
+        self.latest: Turtle | None = None
         self.scheduler = Scheduler(runtime)
         # The recording is a later stage of the pipeline: the project hands in how to make
         # one (mwturtle.recording.Recording), so the world never imports it.
@@ -113,6 +116,7 @@ class Page:
         if self.observer is turtle:
             self.set_observer(None)
         self.scheduler.stop_owned_by(turtle)
+        turtle.alive = False
         del self.turtles[turtle.name]
         self.flush()
         self._recording.remove_turtle(turtle.index, tick=self.tick)

@@ -127,6 +127,16 @@ def _ask_each(runtime: Any, names: Value, instructions: Value) -> list[Any]:
 def ask(runtime: Any, names: Value, instructions: Value) -> Value | None:
     """ask "name [instructions], ask [t1 t2] [instructions]: those turtles run the
     instructions; ask "name [pos] outputs what they output (a list of outputs for a list)."""
+    if type(names) is str and type(instructions) is tuple:
+        # One turtle: the common case (`ask :who [pos]` in a field), kept short.
+        page = runtime.world.page
+        target = page.turtles.get(names) or page.turtle(_name("ask", names))
+        previous = page.current
+        page.current = target
+        try:
+            return runtime.run_list(instructions)
+        finally:
+            page.current = previous
     results = _ask_each(runtime, names, instructions)
     if type(names) is not tuple:
         return results[0]

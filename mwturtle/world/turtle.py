@@ -38,6 +38,7 @@ class Turtle:
     velocity: tuple[float, float] = (0.0, 0.0)
     mass: float = 1.0
     fixed: bool = False
+    alive: bool = True  # False once removed from its page
 
     def __repr__(self) -> str:
         carrier = self.carrier.name if self.carrier is not None else None

@@ -23,8 +23,6 @@ class World:
         self.runtime = runtime
         self.make_recording = make_recording
         self.pages: dict[str, Page] = {}
-        self._current: dict[str, Turtle | None] = {}
-        self._latest: dict[str, Turtle] = {}  # the last turtle talked to, per page
         self.page = self.new_page("page1")
 
     # --- what the runtime asks -------------------------------------------------------------
@@ -42,12 +40,13 @@ class World:
         self.page.run_ticks(count)
 
     def current_owner(self) -> Turtle | None:
-        return self._current.get(self.page.name)
+        return self.page.current
 
     def set_current_owner(self, turtle: Turtle | None) -> None:
-        self._current[self.page.name] = turtle
+        page = self.page
+        page.current = turtle
         if turtle is not None:
-            self._latest[self.page.name] = turtle
+            page.latest = turtle
 
     # --- pages and turtles -----------------------------------------------------------------
 
@@ -73,13 +72,14 @@ class World:
         """Gives the turtle being talked to. Code that talks to nobody yet (a process
         started on an empty page) talks to the page's latest turtle; on a page without
         turtles, the first turtle command makes t1."""
-        turtle = self.current_owner()
-        if turtle is not None and self.page.turtles.get(turtle.name) is turtle:
+        page = self.page
+        turtle = page.current
+        if turtle is not None and turtle.alive:
             return turtle
-        if turtle is None and self.page.turtles:
-            turtle = self._latest.get(self.page.name)
-            if turtle is None or self.page.turtles.get(turtle.name) is not turtle:
-                turtle = next(reversed(self.page.turtles.values()))
+        if turtle is None and page.turtles:
+            turtle = page.latest
+            if turtle is None or not turtle.alive:
+                turtle = next(reversed(page.turtles.values()))
         elif turtle is None:
             turtle = self.page.new_turtle("t1")
         else:
