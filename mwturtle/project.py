@@ -15,10 +15,9 @@ from typing import Any
 from .errors import LogoError
 from .recording import Recording
 from .runtime.interpreter import Interpreter
-from .world import dynamics_primitives  # noqa: F401 - registers mass, velocity, ...
 from .world.dynamics import InitialValues, state_of
 from .world.page import Page
-from .world.primitives import WORLD_PRIMITIVES
+from .world.vocabulary import world_primitives
 from .world.world import World
 
 
@@ -52,7 +51,7 @@ class Project:
         self._build()
 
     def _build(self) -> None:
-        self.interpreter = Interpreter(seed=self.seed, extra_primitives=WORLD_PRIMITIVES)
+        self.interpreter = Interpreter(seed=self.seed, extra_primitives=world_primitives())
         self.world = World(self.interpreter, _new_recording)
         self.interpreter.world = self.world
 

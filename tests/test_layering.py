@@ -26,7 +26,7 @@ MEMBERS = {
 ENTRY_POINTS = {
     "mwturtle.language": ("mwturtle.language.compiler", "mwturtle.language.forms"),
     "mwturtle.runtime": ("mwturtle.runtime.interpreter",),
-    "mwturtle.world": ("mwturtle.world.world", "mwturtle.world.primitives"),
+    "mwturtle.world": ("mwturtle.world.world", "mwturtle.world.vocabulary"),
     "mwturtle.recording": ("mwturtle.recording",),
     "mwturtle.views": ("mwturtle.views.png", "mwturtle.views.svg"),
 }

@@ -8,12 +8,12 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..errors import LogoError
-from ..language.values import FALSE, TRUE, Value, logo_bool, quoted_form
-from ..runtime.primitives import doesnt_like
-from ..runtime.primitives.math import integer
-from .dynamics import INTEGRATORS, MAX_SUBSTEPS, Dynamics
-from .primitives import _finite, _me, _number_out, _point, world_primitive
+from ...errors import LogoError
+from ...language.values import FALSE, TRUE, Value, logo_bool, quoted_form
+from ...runtime.primitives import doesnt_like
+from ...runtime.primitives.math import integer
+from ..dynamics import INTEGRATORS, MAX_SUBSTEPS, Dynamics
+from . import current_turtle, finite_input, number_out, point_input, world_primitive
 
 
 def _dynamics(runtime: Any) -> Dynamics:
@@ -27,32 +27,32 @@ def _dynamics(runtime: Any) -> Dynamics:
 @world_primitive("velocity", arity=(0, 0, 0))
 def velocity(runtime: Any) -> tuple:
     """velocity: [vx vy], how far the turtle goes each tick on its plane."""
-    vx, vy = _me(runtime).velocity
-    return (_number_out(vx), _number_out(vy))
+    vx, vy = current_turtle(runtime).velocity
+    return (number_out(vx), number_out(vy))
 
 
 @world_primitive("setvelocity", arity=(1, 1, 1), outputs=False)
 def setvelocity(runtime: Any, value: Value) -> None:
     """setvelocity [vx vy]: from now on the turtle goes vx, vy each tick (changed by the
     field, if there is one)."""
-    _me(runtime).velocity = _point("setvelocity", value)
+    current_turtle(runtime).velocity = point_input("setvelocity", value)
 
 
 @world_primitive("mass", arity=(0, 0, 0))
 def mass(runtime: Any) -> float:
     """mass: the turtle's mass (1 unless set)."""
-    return _number_out(_me(runtime).mass)
+    return number_out(current_turtle(runtime).mass)
 
 
 @world_primitive("setmass", arity=(1, 1, 1), outputs=False)
 def setmass(runtime: Any, value: Value) -> None:
     """setmass n: the turtle's mass, a number more than 0."""
-    amount = _finite("setmass", value)
+    amount = finite_input("setmass", value)
     if amount <= 0:
         raise LogoError(
             "custom", text=f"setmass doesn't like {quoted_form(value)}: a mass must be more than 0"
         )
-    _me(runtime).mass = amount
+    current_turtle(runtime).mass = amount
 
 
 @world_primitive("setfixed", arity=(1, 1, 1), outputs=False)
@@ -62,13 +62,13 @@ def setfixed(runtime: Any, value: Value) -> None:
     word = str(value).lower() if type(value) is not tuple else None
     if word not in {TRUE, FALSE}:
         raise doesnt_like("setfixed", value)
-    _me(runtime).fixed = word == TRUE
+    current_turtle(runtime).fixed = word == TRUE
 
 
 @world_primitive("fixed?", "fixedp", arity=(0, 0, 0))
 def fixed_p(runtime: Any) -> str:
     """fixed?: true if the field does not act on the turtle."""
-    return logo_bool(_me(runtime).fixed)
+    return logo_bool(current_turtle(runtime).fixed)
 
 
 @world_primitive("setintegrator", arity=(1, 1, 1), outputs=False)

@@ -1,0 +1,67 @@
+"""The world's vocabulary: MicroWorlds' turtles, the paper's planes and mechanics.
+
+Motion, pen and position primitives work in the current turtle's own plane; `abspos` and
+`absheading` give the pose on the page. `stick_to "name` glues the current turtle's plane to
+that turtle, `transfix` shows the page from the current turtle's point of view.
+
+These register in `WORLD_PRIMITIVES`, which a `Project` adds to the language's table; the
+families are modules of this package (`turtles`, `motion`, `pen`, `page`, `planes`,
+`mechanics`), loaded by `world_primitives()`. This module holds the table and the input
+helpers they share.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from ...language.values import Value
+from ...runtime.primitives import Primitive, doesnt_like, primitive
+from ...runtime.primitives.math import number
+from ..turtle import Turtle
+
+WORLD_PRIMITIVES: dict[str, Primitive] = {}
+
+
+def world_primitive(*names: str, **options: Any) -> Any:
+    """Registers a primitive of the world's vocabulary (it takes the runtime first)."""
+    return primitive(*names, table=WORLD_PRIMITIVES, needs_runtime=True, **options)
+
+
+def current_turtle(runtime: Any) -> Turtle:
+    return runtime.world.current_turtle()
+
+
+def name_input(primitive_name: str, value: Value) -> str:
+    if type(value) is tuple or value == "":
+        raise doesnt_like(primitive_name, value)
+    return str(value).lower()
+
+
+def point_input(primitive_name: str, value: Value) -> tuple[float, float]:
+    if type(value) is not tuple or len(value) != 2:
+        raise doesnt_like(primitive_name, value)
+    x, y = (number(primitive_name, item) for item in value)
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise doesnt_like(primitive_name, value)
+    return float(x), float(y)
+
+
+def finite_input(primitive_name: str, value: Value) -> float:
+    result = number(primitive_name, value)
+    if not math.isfinite(result):
+        raise doesnt_like(primitive_name, value)
+    return float(result)
+
+
+def number_out(value: float) -> int | float:
+    """Positions print as Logo numbers: 10.0 is 10, and -0.0 is 0."""
+    return value + 0.0
+
+
+def world_primitives() -> dict[str, Primitive]:
+    """Gives the whole table of the world's vocabulary, every family loaded."""
+    # Imported here: each family imports this module for `world_primitive`.
+    from . import mechanics, motion, page, pen, planes, turtles  # noqa: F401, PLC0415
+
+    return WORLD_PRIMITIVES

@@ -1,0 +1,114 @@
+"""The pen and the turtle's looks: pd, pu, pe, colours (numbers or names), size, show/hide."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ...language.values import FALSE, TRUE, Value, logo_bool
+from ...runtime.primitives import doesnt_like
+from ..colors import color_number
+from ..turtle import PEN_DOWN, PEN_ERASE, PEN_UP
+from . import current_turtle, finite_input, number_out, world_primitive
+
+
+def set_pen(runtime: Any, state: str) -> None:
+    current_turtle(runtime).pen = state
+
+
+@world_primitive("pendown", "pd", arity=(0, 0, 0), outputs=False)
+def pendown(runtime: Any) -> None:
+    """pendown (pd): draw when moving."""
+    set_pen(runtime, PEN_DOWN)
+
+
+@world_primitive("penup", "pu", arity=(0, 0, 0), outputs=False)
+def penup(runtime: Any) -> None:
+    """penup (pu): move without drawing."""
+    set_pen(runtime, PEN_UP)
+
+
+@world_primitive("penerase", "pe", arity=(0, 0, 0), outputs=False)
+def penerase(runtime: Any) -> None:
+    """penerase (pe): moving rubs out, drawing in the background colour."""
+    set_pen(runtime, PEN_ERASE)
+
+
+@world_primitive("pendown?", "pendownp", arity=(0, 0, 0))
+def pendown_p(runtime: Any) -> str:
+    """pendown?: true if the pen is down."""
+    return logo_bool(current_turtle(runtime).pen == PEN_DOWN)
+
+
+def color_input(primitive_name: str, value: Value) -> float:
+    if type(value) is tuple:
+        raise doesnt_like(primitive_name, value)
+    try:
+        return color_number(value if type(value) is not str else value.lower())
+    except (ValueError, TypeError):
+        raise doesnt_like(primitive_name, value) from None
+
+
+@world_primitive("setcolor", "setc", arity=(1, 1, 1), outputs=False)
+def setcolor(runtime: Any, color: Value) -> None:
+    """setcolor n (setc): the turtle's and its pen's colour: a number 0-139 or a name such
+    as "red (see the colour table)."""
+    turtle = current_turtle(runtime)
+    turtle.color = color_input("setcolor", color)
+    runtime.world.page.touch()
+
+
+@world_primitive("color", arity=(0, 0, 0))
+def color(runtime: Any) -> float:
+    """color: the turtle's colour number."""
+    return number_out(current_turtle(runtime).color)
+
+
+@world_primitive("setpensize", arity=(1, 1, 1), outputs=False)
+def setpensize(runtime: Any, size: Value) -> None:
+    """setpensize n: the pen's width in pixels (1 to 100)."""
+    width = finite_input("setpensize", size)
+    if not 0 < width <= 100:
+        raise doesnt_like("setpensize", size)
+    current_turtle(runtime).pen_size = width
+
+
+@world_primitive("pensize", arity=(0, 0, 0))
+def pensize(runtime: Any) -> float:
+    """pensize: the pen's width."""
+    return number_out(current_turtle(runtime).pen_size)
+
+
+@world_primitive("showturtle", "st", arity=(0, 0, 0), outputs=False)
+def showturtle(runtime: Any) -> None:
+    """showturtle (st): show the turtle."""
+    current_turtle(runtime).visible = True
+    runtime.world.page.touch()
+
+
+@world_primitive("hideturtle", "ht", arity=(0, 0, 0), outputs=False)
+def hideturtle(runtime: Any) -> None:
+    """hideturtle (ht): hide the turtle (its pen still draws)."""
+    current_turtle(runtime).visible = False
+    runtime.world.page.touch()
+
+
+@world_primitive("shown?", "shownp", arity=(0, 0, 0))
+def shown_p(runtime: Any) -> str:
+    """shown?: true if the turtle is shown."""
+    return TRUE if current_turtle(runtime).visible else FALSE
+
+
+@world_primitive("setsize", arity=(1, 1, 1), outputs=False)
+def setsize(runtime: Any, size: Value) -> None:
+    """setsize n: the turtle's size (1 is the standard size)."""
+    value = finite_input("setsize", size)
+    if value <= 0:
+        raise doesnt_like("setsize", size)
+    current_turtle(runtime).size = value
+    runtime.world.page.touch()
+
+
+@world_primitive("size", arity=(0, 0, 0))
+def size(runtime: Any) -> float:
+    """size: the turtle's size."""
+    return number_out(current_turtle(runtime).size)

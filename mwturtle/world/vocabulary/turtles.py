@@ -1,0 +1,99 @@
+"""Turtles: making them, naming them, talking to them (`talkto`, `name,`, `ask`, `everyone`)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ...language.values import Value
+from ...runtime.primitives import doesnt_like
+from . import current_turtle, name_input, world_primitive
+
+
+@world_primitive("newturtle", arity=(1, 1, 1), outputs=False)
+def newturtle(runtime: Any, name: Value) -> None:
+    """newturtle "name: a new turtle at home, heading north, pen up; it becomes the one
+    you talk to."""
+    turtle = runtime.world.page.new_turtle(name_input("newturtle", name))
+    runtime.world.set_current_owner(turtle)
+
+
+@world_primitive("remove", arity=(1, 1, 1), outputs=False)
+def remove(runtime: Any, name: Value) -> None:
+    """remove "name: take the turtle off the page."""
+    page = runtime.world.page
+    page.remove(page.turtle(name_input("remove", name)))
+
+
+@world_primitive("clearturtles", arity=(0, 0, 0), outputs=False)
+def clearturtles(runtime: Any) -> None:
+    """clearturtles: remove every turtle from the page."""
+    page = runtime.world.page
+    for turtle in list(page.turtles.values()):
+        page.remove(turtle)
+
+
+@world_primitive("turtles", arity=(0, 0, 0))
+def turtles(runtime: Any) -> tuple:
+    """turtles: the names of the turtles on the page, oldest first."""
+    return tuple(runtime.world.page.turtles)
+
+
+@world_primitive("who", arity=(0, 0, 0))
+def who(runtime: Any) -> str:
+    """who: the name of the turtle being talked to."""
+    return current_turtle(runtime).name
+
+
+@world_primitive("talkto", "tto", arity=(1, 1, 1), outputs=False)
+def talkto(runtime: Any, name: Value) -> None:
+    """talkto "name (tto; or `name,` before instructions): talk to that turtle from now on."""
+    world = runtime.world
+    world.set_current_owner(world.page.turtle(name_input("talkto", name)))
+
+
+def _ask_each(runtime: Any, names: Value, instructions: Value) -> list[Any]:
+    if type(instructions) is not tuple:
+        raise doesnt_like("ask", instructions)
+    world = runtime.world
+    page = world.page
+    chosen = names if type(names) is tuple else (names,)
+    targets = [page.turtle(name_input("ask", name)) for name in chosen]
+    previous = world.current_owner()
+    results = []
+    try:
+        for target in targets:
+            world.set_current_owner(target)
+            results.append(runtime.run_list(instructions))
+    finally:
+        world.set_current_owner(previous)
+    return results
+
+
+@world_primitive("ask", arity=(2, 2, 2), outputs=None)
+def ask(runtime: Any, names: Value, instructions: Value) -> Value | None:
+    """ask "name [instructions], ask [t1 t2] [instructions]: those turtles run the
+    instructions; ask "name [pos] outputs what they output (a list of outputs for a list)."""
+    if type(names) is str and type(instructions) is tuple:
+        # One turtle: the common case (`ask :who [pos]` in a field), kept short.
+        page = runtime.world.page
+        target = page.turtles.get(names) or page.turtle(name_input("ask", names))
+        previous = page.current
+        page.current = target
+        try:
+            return runtime.run_list(instructions)
+        finally:
+            page.current = previous
+    results = _ask_each(runtime, names, instructions)
+    if type(names) is not tuple:
+        return results[0]
+    if all(result is None for result in results):
+        return None
+    return tuple(results)
+
+
+@world_primitive("everyone", arity=(1, 1, 1), outputs=False)
+def everyone(runtime: Any, instructions: Value) -> None:
+    """everyone [instructions]: every turtle on the page runs the instructions in turn."""
+    names = tuple(runtime.world.page.turtles)
+    for result in _ask_each(runtime, names, instructions):
+        runtime.check_result(result)
