@@ -1,0 +1,26 @@
+"""Test-suite-wide settings: the notebook chapters in notebooks/ run under nbval.
+
+`python -m pytest` alone then checks them too (their stored outputs against a fresh run in
+this environment's kernel), as if `--nbval --nbval-current-env` had been given. Without
+nbval installed the notebooks are simply not collected.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    if not config.pluginmanager.hasplugin("nbval"):
+        return
+    option = config.option
+    if not (option.nbval or option.nbval_lax):
+        option.nbval = True
+    option.nbval_current_env = True
+
+
+def pytest_ignore_collect(collection_path: Path, config: pytest.Config) -> bool | None:
+    """Jupyter's checkpoint copies are not chapters."""
+    return True if ".ipynb_checkpoints" in collection_path.parts else None
