@@ -44,6 +44,7 @@ const SPEEDS = [
 ];
 const REQUEST_RETRY_MS = 15000; // a request unanswered this long (lost) may be sent again
 const WHEEL_ZOOM = 1.1;
+const PRINTED_LINES = 20; // what live processes printed: the latest lines are kept
 
 function element(document, tag, attributes = {}, text = null) {
   const node = document.createElement(tag);
@@ -126,7 +127,9 @@ export class PageView {
     controls.appendChild(this.observerSelect);
     this.status = element(document, "div", { class: "mwturtle-status" });
     this.status.style.cssText = "font:12px monospace;color:#333;white-space:pre-wrap";
-    this.root.append(this.canvas, controls, this.status);
+    this.printed = element(document, "pre", { class: "mwturtle-printed" });
+    this.printed.style.cssText = "font:12px monospace;margin:2px 0;max-height:8em;overflow:auto";
+    this.root.append(this.canvas, controls, this.status, this.printed);
     el.appendChild(this.root);
     this.root.__mwturtle = this; // an inspection hook for tests and benchmarks
 
@@ -344,6 +347,7 @@ export class PageView {
     store.pending = false;
     store.live = Boolean(message.live);
     store.errors = message.errors || [];
+    if (message.output) this.showPrinted(message.output);
     if (!result.accepted) {
       this.request(result.needFrom);
       return;
@@ -354,6 +358,12 @@ export class PageView {
       if (wasEnd && !this.playing) this.tick = recording.lastTick; // show what a cell did
     }
     this.requestDraw();
+  }
+
+  /** Show what the processes printed while the kernel ran live ticks (the latest lines). */
+  showPrinted(text) {
+    const lines = (this.printed.textContent + text).split("\n");
+    this.printed.textContent = lines.slice(-PRINTED_LINES).join("\n");
   }
 
   // --- frames -----------------------------------------------------------------------------

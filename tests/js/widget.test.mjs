@@ -117,6 +117,13 @@ test("a new revision asks for what is new; a gap asks again from what it has", (
   assert.equal(view.store().recording.lastTick, 5);
 });
 
+test("what live processes printed is shown under the canvas", () => {
+  const { model, view } = mount();
+  const [message, buffers] = chunkReply(0, 0, true, walkChunk(3));
+  model.emit("msg:custom", { ...message, output: "1\n2\n" }, buffers);
+  assert.equal(view.printed.textContent, "1\n2\n");
+});
+
 test("chunks may come as base64 text", () => {
   const { window, model, view } = mount();
   const text = Buffer.from(new Uint8Array(walkChunk(3))).toString("base64");
