@@ -33,8 +33,10 @@ print "before
 fd 10 foo 3"""
 
 # The views of the notebook in front (a page restored with others would hold theirs too).
-NOTEBOOK = "window.jupyterapp.shell.currentWidget.node"
-VIEW = NOTEBOOK + ".querySelectorAll('.mwturtle-page')[INDEX]?.__mwturtle"
+VIEW = (
+    "(window.jupyterapp?.shell.currentWidget?.node.querySelectorAll('.mwturtle-page') ?? [])"
+    "[INDEX]?.__mwturtle"
+)
 
 # Non-white pixels of the first canvas, with their colours (sampled: every pixel of 640x480).
 PIXELS = """(index) => {
@@ -164,6 +166,23 @@ def test_the_observer_dropdown_redraws_from_a_turtle(e1_page: Any) -> None:
         "print([w.observer for w in gc.get_objects() if isinstance(w, PageWidget)])",
     )
     assert "1" in said
+
+
+def test_a_reloaded_page_asks_for_the_whole_recording_again(e1_page: Any) -> None:
+    page = e1_page
+    held = page.evaluate(f"() => {view()}.store().recording.lastTick")
+    # Saved, the outputs are on disk; the kernel still holds the widget's model.
+    page.evaluate("() => window.jupyterapp.commands.execute('docmanager:save')")
+    page.wait_for_function(
+        "() => !window.jupyterapp.shell.currentWidget.context.model.dirty", timeout=WAIT_MS
+    )
+    page.reload(wait_until="domcontentloaded")
+    page.wait_for_function("() => window.jupyterapp !== undefined", timeout=WAIT_MS)
+    page.wait_for_function(
+        f"() => {view()} && {view()}.store().recording.lastTick >= {held}", timeout=WAIT_MS
+    )
+    assert page.evaluate(f"() => {view()}.tick") >= held, "shows the last tick again"
+    assert page.evaluate(f"() => {view()}.player.lastDrawn.segments") > 0
 
 
 @pytest.fixture(scope="module")
