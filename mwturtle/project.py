@@ -93,6 +93,13 @@ class Project:
     def _run_ticks(self, count: int) -> None:
         self.interpreter.execute(lambda: self.world.run_ticks(count))
 
+    def view(self, **options: Any) -> Any:
+        """Gives the page widget of the current page, for a notebook (needs the `notebook`
+        extra; options as for `mwturtle.notebook.widget.PageWidget`)."""
+        from .notebook.widget import PageWidget  # noqa: PLC0415 - Jupyter only when asked
+
+        return PageWidget(self, **options)
+
     def reset(self) -> None:
         """Starts the project afresh: no procedures, turtles, log or initial values."""
         on_output = self.interpreter.on_output

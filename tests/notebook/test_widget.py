@@ -234,3 +234,9 @@ def test_velocity_and_mass_are_in_the_summary() -> None:
     project.run(E7, ticks=10)
     text = PageWidget(project).summary()
     assert "velocity [1 0.9]" in text
+
+
+def test_project_view_gives_the_widget() -> None:
+    widget = e1(ticks=2).view(observer="gray")
+    assert isinstance(widget, PageWidget)
+    assert widget.observer == 1
