@@ -100,21 +100,32 @@ export function observedSegments(recording, start, stop, track) {
   let pose = null;
   let startPoseTick = null;
   let startPose = null;
+  let startSin = 0;
+  let startCos = 1;
+  let endSin = 0;
+  let endCos = 1;
   for (let index = start, slot = 0; index < stop; index += 1, slot += 4) {
     if (startTicks[index] !== startPoseTick) {
       startPoseTick = startTicks[index];
       startPose = track.poseAt(startPoseTick);
+      startSin = Math.sin(startPose[2] * RADIANS);
+      startCos = Math.cos(startPose[2] * RADIANS);
     }
     if (ticks[index] !== poseTick) {
       poseTick = ticks[index];
       pose = track.poseAt(poseTick);
+      endSin = Math.sin(pose[2] * RADIANS);
+      endCos = Math.cos(pose[2] * RADIANS);
     }
-    const [ax, ay] = toLocal(x0[index], y0[index], startPose);
-    const [bx, by] = toLocal(x1[index], y1[index], pose);
-    out[slot] = ax;
-    out[slot + 1] = ay;
-    out[slot + 2] = bx;
-    out[slot + 3] = by;
+    // toLocal, inlined: this loop maps every segment of the history on an observer switch.
+    const startDx = x0[index] - startPose[0];
+    const startDy = y0[index] - startPose[1];
+    const endDx = x1[index] - pose[0];
+    const endDy = y1[index] - pose[1];
+    out[slot] = startDx * startCos - startDy * startSin;
+    out[slot + 1] = startDx * startSin + startDy * startCos;
+    out[slot + 2] = endDx * endCos - endDy * endSin;
+    out[slot + 3] = endDx * endSin + endDy * endCos;
   }
   return out;
 }

@@ -3,7 +3,7 @@
 // layout.js's, the same as the Python renderers' (mwturtle/views/png.py).
 
 import { cssColor, rgb } from "./colors.js";
-import { linePixels, pageViewport, ROUND_JOINS_FROM, drawn, toPixels, turtleTriangle, fitViewport } from "./layout.js";
+import { linePixels, pageViewport, ROUND_JOINS_FROM, drawn, turtleTriangle, fitViewport } from "./layout.js";
 import { PoseTrack, observedSegments, observedTurtles } from "./observer.js";
 import { trailPlan } from "./schedule.js";
 
@@ -81,6 +81,11 @@ export class Player {
     return fitViewport(segments, observedTurtles(recording, tick, this.track), this.width, this.height);
   }
 
+  /**
+   * Stroke segments [start, stop) as views/layout.py's `trail_strokes` groups them: by
+   * colour and width (groups in the order of their first segment), each group's segments by
+   * turtle, joined into polylines where one starts where the last ended; one stroke a group.
+   */
   _strokeSegments(context, viewport, start, stop) {
     const recording = this.recording;
     if (stop <= start) return;
@@ -88,37 +93,44 @@ export class Player {
     const colors = recording.column("segments", "color");
     const widths = recording.column("segments", "width");
     const turtles = recording.column("segments", "turtle");
-    let style = null;
-    let lastX = NaN;
-    let lastY = NaN;
-    let lastTurtle = -1;
-    const flush = () => {
-      if (style !== null) context.stroke();
-    };
-    for (let index = start, slot = 0; index < stop; index += 1, slot += 4) {
-      const key = colors[index] * 1e4 + widths[index];
-      if (key !== style) {
-        flush();
-        style = key;
-        const pixels = linePixels(widths[index], viewport.scale);
-        context.strokeStyle = cssColor(rgb(colors[index]));
-        context.lineWidth = pixels;
-        const round = pixels >= ROUND_JOINS_FROM;
-        context.lineCap = round ? "round" : "butt";
-        context.lineJoin = round ? "round" : "miter";
-        context.beginPath();
-        lastTurtle = -1;
-      }
-      const [ax, ay] = toPixels(viewport, points[slot], points[slot + 1]);
-      const [bx, by] = toPixels(viewport, points[slot + 2], points[slot + 3]);
-      // Join a segment to the previous one of the same turtle where it starts at its end.
-      if (turtles[index] !== lastTurtle || ax !== lastX || ay !== lastY) context.moveTo(ax, ay);
-      context.lineTo(bx, by);
-      lastX = bx;
-      lastY = by;
-      lastTurtle = turtles[index];
+    const groups = new Map(); // style key -> Map(turtle -> [segment offsets])
+    for (let index = start; index < stop; index += 1) {
+      const key = `${colors[index]}|${widths[index]}`;
+      let byTurtle = groups.get(key);
+      if (!byTurtle) groups.set(key, (byTurtle = new Map()));
+      let list = byTurtle.get(turtles[index]);
+      if (!list) byTurtle.set(turtles[index], (list = []));
+      list.push(index - start);
     }
-    flush();
+    const { scale, centerX, centerY } = viewport;
+    const halfWidth = viewport.width / 2;
+    const halfHeight = viewport.height / 2;
+    for (const byTurtle of groups.values()) {
+      const first = byTurtle.values().next().value[0] + start;
+      const pixels = linePixels(widths[first], scale);
+      context.strokeStyle = cssColor(rgb(colors[first]));
+      context.lineWidth = pixels;
+      const round = pixels >= ROUND_JOINS_FROM;
+      context.lineCap = round ? "round" : "butt";
+      context.lineJoin = round ? "round" : "miter";
+      context.beginPath();
+      for (const offsets of [...byTurtle.keys()].sort((a, b) => a - b).map((turtle) => byTurtle.get(turtle))) {
+        let lastX = NaN;
+        let lastY = NaN;
+        for (const offset of offsets) {
+          const slot = 4 * offset;
+          const ax = halfWidth + (points[slot] - centerX) * scale;
+          const ay = halfHeight - (points[slot + 1] - centerY) * scale;
+          const bx = halfWidth + (points[slot + 2] - centerX) * scale;
+          const by = halfHeight - (points[slot + 3] - centerY) * scale;
+          if (ax !== lastX || ay !== lastY) context.moveTo(ax, ay);
+          context.lineTo(bx, by);
+          lastX = bx;
+          lastY = by;
+        }
+      }
+      context.stroke();
+    }
     this.segmentsDrawn += stop - start;
   }
 
