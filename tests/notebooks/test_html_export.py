@@ -1,0 +1,69 @@
+"""The notebooks as GitHub and nbconvert show them: every figure is stored, and the HTML
+export of each notebook has one picture per figure.
+
+A figure is the output of a `%%logo` cell (its page PNG beside the widget, unless the cell
+is `--quiet`, skipped, or shows a Logo error instead) or of a cell that ends a plot with
+`plt.show()`. The stored outputs are checked as committed; `python notebooks/refresh.py`
+makes them afresh, and nbval checks that they still match a new run.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+nbformat = pytest.importorskip("nbformat", reason="the test extra is not installed")
+nbconvert = pytest.importorskip("nbconvert", reason="the test extra is not installed")
+
+NOTEBOOKS = sorted((Path(__file__).parents[2] / "notebooks").glob("*.ipynb"))
+SKIPPED = {"nbval-skip", "skip-execution"}
+IMAGE = re.compile(r'<img\b[^>]*\bsrc="data:image/png;base64,')
+
+
+def is_figure_cell(cell: dict) -> bool:
+    """Whether a code cell must show exactly one figure."""
+    if cell["cell_type"] != "code" or SKIPPED & set(cell["metadata"].get("tags", [])):
+        return False
+    source = cell["source"]
+    if source.startswith("%%logo"):
+        options = source.splitlines()[0].split()
+        logo_error = any(output.get("name") == "stderr" for output in cell["outputs"])
+        return "--quiet" not in options and not logo_error
+    return "plt.show()" in source
+
+
+def pngs(cell: dict) -> int:
+    return sum("image/png" in output.get("data", {}) for output in cell.get("outputs", []))
+
+
+@pytest.fixture(params=NOTEBOOKS, ids=lambda path: path.name)
+def notebook(request: pytest.FixtureRequest) -> nbformat.NotebookNode:
+    return nbformat.read(request.param, as_version=4)
+
+
+def test_there_are_chapters() -> None:
+    names = {path.name for path in NOTEBOOKS}
+    for chapter in ("01-glass-planes", "02-points-of-view", "03-fields", "04-beyond-the-paper"):
+        assert f"{chapter}.ipynb" in names
+
+
+def test_every_figure_is_stored_once(notebook: nbformat.NotebookNode) -> None:
+    for index, cell in enumerate(notebook.cells):
+        if cell["cell_type"] != "code":
+            continue
+        expected = 1 if is_figure_cell(cell) else 0
+        assert pngs(cell) == expected, f"cell {index} holds {pngs(cell)} PNGs, not {expected}"
+
+
+def test_no_widget_state_is_stored(notebook: nbformat.NotebookNode) -> None:
+    # Without it the HTML shows the PNG; with it, a dead widget where a kernel is missing.
+    assert "widgets" not in notebook.metadata
+
+
+def test_the_html_export_shows_every_figure(notebook: nbformat.NotebookNode) -> None:
+    figures = sum(is_figure_cell(cell) for cell in notebook.cells)
+    assert figures > 0
+    html, _resources = nbconvert.HTMLExporter().from_notebook_node(notebook)
+    assert len(IMAGE.findall(html)) == figures
