@@ -145,7 +145,7 @@ class LogoMagics(Magics):
         before = dict(interpreter.procedures)
         previous_output = interpreter.on_output
         # Printed text appears as it is written: a long cell shows its progress.
-        interpreter.on_output = lambda text: (sys.stdout.write(text), sys.stdout.flush())
+        interpreter.on_output = _print_now
         ok = True
         try:
             if arguments.page:
@@ -181,6 +181,11 @@ class LogoMagics(Magics):
         except ValueError as error:
             raise UsageError(f"%%logo: {error}") from None
         display(widget)
+
+
+def _print_now(text: str) -> None:
+    sys.stdout.write(text)
+    sys.stdout.flush()
 
 
 def _notify(project: Project) -> None:
