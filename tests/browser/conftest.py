@@ -34,6 +34,7 @@ CHROMIUM_ARGS = [
     "--disable-component-update",
     "--disable-sync",
     "--no-first-run",
+    "--disable-dev-shm-usage",  # a small /dev/shm (containers) must not crash the renderer
 ]
 SERVER_START_SECONDS = 120  # how long to wait for the server before failing (a bound, not a timing)
 
