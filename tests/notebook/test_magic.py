@@ -13,7 +13,7 @@ from IPython.core.interactiveshell import InteractiveShell
 from IPython.utils.capture import capture_output
 
 from mwturtle.errors import LogoError
-from mwturtle.notebook.magic import LogoMagics, error_message, register
+from mwturtle.notebook.magic import LogoMagics, error_message, register, split_options
 
 E1 = """newturtle "black
 newturtle "gray setpos [100 0]
@@ -179,3 +179,9 @@ def test_an_interrupt_stops_the_cell_and_leaves_the_project_usable(shell: Intera
     assert "Stopped!" in captured.stderr
     assert "Traceback" not in captured.stderr
     assert run(shell, "--quiet", "print 1 + 1").stdout == "2\n"
+
+
+def test_magic_options_leave_the_logo_as_written() -> None:
+    assert split_options('--ticks 5 --quiet print "a') == (["--ticks", "5", "--quiet"], 'print "a')
+    assert split_options("--ticks=5") == (["--ticks=5"], "")
+    assert split_options("stop") == ([], "stop")
