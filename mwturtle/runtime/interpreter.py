@@ -248,29 +248,26 @@ class Interpreter(Environment):
         tokens = self.namespace["_list_sources"].get(value)
         return list(tokens) if tokens is not None else tokens_of_value(value)
 
+    def _compiled(self, cache: dict, value: tuple, **mode: bool) -> Callable[[], Any]:
+        """Gives a list's function from `cache`, compiling it (in `mode`) the first time."""
+        function = cache.get(value)
+        if function is None:
+            function = self.compiler.compile_list(self._tokens_of(value), **mode)
+            cache[value] = function
+        return function
+
     def compiled_list(self, value: tuple) -> Callable[[], Any]:
         """Gives the function that runs a list (compiled once per generation and value)."""
-        function = self._compiled_lists.get(value)
-        if function is None:
-            function = self.compiler.compile_list(self._tokens_of(value))
-            self._compiled_lists[value] = function
-        return function
+        function = self._compiled_lists.get(value)  # the hot path, looked up inline
+        return function if function is not None else self._compiled(self._compiled_lists, value)
 
     def compiled_commands(self, value: tuple) -> Callable[[], Any]:
         """Gives the function that runs a list of commands, a process body (cached)."""
-        function = self._compiled_commands.get(value)
-        if function is None:
-            function = self.compiler.compile_list(self._tokens_of(value), commands=True)
-            self._compiled_commands[value] = function
-        return function
+        return self._compiled(self._compiled_commands, value, commands=True)
 
     def compiled_generator(self, value: tuple) -> Callable[[], Any]:
         """Gives the generator function that runs a list in a process, suspending at wait."""
-        function = self._compiled_generators.get(value)
-        if function is None:
-            function = self.compiler.compile_list(self._tokens_of(value), generator=True)
-            self._compiled_generators[value] = function
-        return function
+        return self._compiled(self._compiled_generators, value, generator=True)
 
     def run_list(self, value: tuple) -> Any:
         """Runs a list of instructions and gives back its value (None if it has none)."""
