@@ -33,7 +33,8 @@ export const WIRE_TABLES = {
   events: { tick: Int32Array, kind: Int32Array, turtle: Int32Array, mark: Uint32Array, value: Float64Array },
 };
 
-export const EVENT_KINDS = { new: 1, remove: 2, clean: 3, observer: 4 };
+export const EVENT_KINDS = { new: 1, remove: 2, clean: 3, observer: 4, background: 5 };
+export const WHITE = 9; // the page's colour until a "background" event says otherwise
 
 /** Give the bytes as an ArrayBuffer slice starting 8-byte aligned (copied only if needed). */
 function alignedBuffer(data) {

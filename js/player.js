@@ -140,9 +140,10 @@ export class Player {
     const context = this.context;
     const ratio = this.pixelRatio;
     context.setTransform(1, 0, 0, 1, 0, 0);
-    context.fillStyle = BACKGROUND;
-    context.fillRect(0, 0, this.canvas.width, this.canvas.height);
     const recording = this.recording;
+    context.fillStyle =
+      recording && !recording.empty ? cssColor(rgb(recording.backgroundAt(tick))) : BACKGROUND;
+    context.fillRect(0, 0, this.canvas.width, this.canvas.height);
     if (!recording || recording.empty) {
       this.lastDrawn = { tick, segments: 0, turtles: 0 };
       return this.lastDrawn;

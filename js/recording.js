@@ -1,7 +1,7 @@
 // What a player holds of a page's recording, mirroring the queries of mwturtle/recording.py:
 // growable typed-array columns filled from chunks (docs/recording.md, "Using chunks").
 
-import { EVENT_KINDS, WIRE_TABLES } from "./decode.js";
+import { EVENT_KINDS, WHITE, WIRE_TABLES } from "./decode.js";
 
 /** A growable typed array: amortised O(1) appends, cheap truncation. */
 class Column {
@@ -237,6 +237,16 @@ export class PlayerRecording {
       if (events.kind.data[index] === EVENT_KINDS.clean) return events.mark.data[index];
     }
     return 0;
+  }
+
+  /** Give the page's colour number at `tick` (white until `setbg` changed it). */
+  backgroundAt(tick) {
+    const events = this.tables.events;
+    const stop = upperBound(events.tick.data, events.tick.length, tick);
+    for (let index = stop - 1; index >= 0; index -= 1) {
+      if (events.kind.data[index] === EVENT_KINDS.background) return events.value.data[index];
+    }
+    return WHITE;
   }
 
   /** Give the recorded observer at `tick`: a turtle index, or -1 for the page. */

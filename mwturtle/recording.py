@@ -30,6 +30,7 @@ from .recording_schema import (
     ROW_COLUMNS,
     SCHEMA_VERSION,
     SEGMENT_COLUMNS,
+    WHITE,
     Chunk,
     Events,
     Frame,
@@ -162,7 +163,8 @@ class Recording:
         self.add_event(tick, "remove", turtle=index)
 
     def add_event(self, tick: int | None, kind: str, turtle: int = -1, value: float = 0.0) -> None:
-        """Record an event: "new", "remove", "clean" or "observer" (value: turtle or -1)."""
+        """Record an event: "new", "remove", "clean", "observer" (value: turtle or -1) or
+        "background" (value: the page's colour number from now on)."""
         tick = self._checked_tick(tick)
         if kind not in EVENT_KINDS:
             raise ValueError(f"unknown event kind {kind!r}")
@@ -552,6 +554,13 @@ class Recording:
             return None
         observer = int(self._events.value("value", event))
         return None if observer == PAGE else observer
+
+    def background_at(self, tick: int | None = None) -> float:
+        """Give the page's colour number at `tick` (white, 9, until `setbg` changed it)."""
+        event = self._last_event(
+            EVENT_KINDS["background"], self._last_tick if tick is None else tick
+        )
+        return WHITE if event is None else float(self._events.value("value", event))
 
     def page_pose_of(self, turtle: int, tick: int | None = None) -> Pose | None:
         """Give a turtle's page pose at `tick`, or None if it was not alive then."""

@@ -17,7 +17,8 @@ from numpy.typing import NDArray
 
 SCHEMA_VERSION = 1
 MAGIC = b"MWTR"
-EVENT_KINDS: dict[str, int] = {"new": 1, "remove": 2, "clean": 3, "observer": 4}
+EVENT_KINDS: dict[str, int] = {"new": 1, "remove": 2, "clean": 3, "observer": 4, "background": 5}
+WHITE = 9.0  # the page's colour until a "background" event says otherwise
 PAGE = -1  # the observer value of the page frame
 
 # Column name -> little-endian dtype, in storage and wire order.

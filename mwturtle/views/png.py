@@ -62,10 +62,11 @@ def render_image(
     width: int = 640,
     height: int = 480,
     fit: bool = False,
-    background: ColorLike | RGB = "white",
+    background: ColorLike | RGB | None = None,
 ) -> Image.Image:
     """Give the view at `tick` (default: the last) from `observer` (None: the page) as an
-    RGB Pillow image; `fit` scales everything drawn to fill it."""
+    RGB Pillow image; `fit` scales everything drawn to fill it; `background` overrides the
+    page's recorded colour (`setbg`)."""
     if width < 1 or height < 1:
         raise ValueError(f"image size {width}x{height} is empty")
     scene = observe(recording, tick, observer)
@@ -73,7 +74,8 @@ def render_image(
         scene, recording.page_width, recording.page_height, width, height, fit=fit
     )
     factor = _supersample(width, height)
-    large = Image.new("RGB", (width * factor, height * factor), background_rgb(background))
+    paint = recording.background_at(scene.tick) if background is None else background
+    large = Image.new("RGB", (width * factor, height * factor), background_rgb(paint))
     draw_scene(large, scene, viewport.scaled(factor))
     if factor == 1:
         return large
@@ -88,7 +90,7 @@ def render_png(
     width: int = 640,
     height: int = 480,
     fit: bool = False,
-    background: ColorLike | RGB = "white",
+    background: ColorLike | RGB | None = None,
 ) -> bytes:
     """Give the PNG bytes of the view at `tick` from `observer` (see `render_image`)."""
     buffer = io.BytesIO()

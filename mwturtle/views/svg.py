@@ -39,7 +39,7 @@ def render_svg(
     width: int = 640,
     height: int = 480,
     fit: bool = False,
-    background: ColorLike | RGB = "white",
+    background: ColorLike | RGB | None = None,
 ) -> str:
     """Give the SVG document of the view at `tick` (default: the last) from `observer`
     (None: the page); the options are those of `render_png`."""
@@ -49,10 +49,11 @@ def render_svg(
     viewport = viewport_for(
         scene, recording.page_width, recording.page_height, width, height, fit=fit
     )
+    paint = recording.background_at(scene.tick) if background is None else background
     lines = [
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
         f'viewBox="0 0 {width} {height}">',
-        f'<rect width="{width}" height="{height}" fill="{rgb_hex(background_rgb(background))}"/>',
+        f'<rect width="{width}" height="{height}" fill="{rgb_hex(background_rgb(paint))}"/>',
         '<g class="trails" fill="none" stroke-linecap="round" stroke-linejoin="round">',
     ]
     for stroke in trail_strokes(scene.segments, viewport):

@@ -238,6 +238,12 @@ class Page:
         self.flush()
         self._recording.add_event(self.tick, "clean")
 
+    def set_background(self, color: float) -> None:
+        """Paints the page (the eraser pen draws in this colour from now on)."""
+        self.background = color
+        self.flush()
+        self._recording.add_event(self.tick, "background", value=color)
+
     def set_observer(self, turtle: Turtle | None) -> None:
         """Shows the page from this turtle's point of view (None: the page itself)."""
         self.observer = turtle

@@ -95,3 +95,16 @@ test("clean marks count segments held before the chunk", () => {
   assert.equal(recording.cleanMarkAt(7), 6, "4 segments kept + 2 of the chunk before the clean");
   assert.equal(recording.segmentsUpTo(7), 7);
 });
+
+test("the page's colour is white until a background event, then its value", () => {
+  const recording = new PlayerRecording();
+  const chunk = encodeChunk({
+    tickTo: 5,
+    names: ["t1"],
+    events: { tick: [0, 3], kind: [1, 5], turtle: [0, -1], mark: [0, 0], value: [0, 105] },
+  });
+  recording.applyChunk(decodeChunk(chunk));
+  assert.equal(recording.backgroundAt(2), 9);
+  assert.equal(recording.backgroundAt(3), 105);
+  assert.equal(recording.backgroundAt(5), 105);
+});

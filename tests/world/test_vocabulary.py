@@ -2,9 +2,15 @@
 
 from __future__ import annotations
 
+import io
+
 import pytest
+from PIL import Image
 
 from mwturtle import LogoError, Project
+from mwturtle.views.png import render_png
+from mwturtle.views.svg import render_svg
+from mwturtle.world.colors import rgb, rgb_hex
 
 
 @pytest.fixture
@@ -119,3 +125,19 @@ def test_turtle_state_is_readable_from_python(project: Project) -> None:
 def test_a_move_through_the_fence_is_refused_and_the_turtle_stays(project: Project) -> None:
     out = project.run("fence fd 100 carefully [fd 250] [print errormessage] show pos")
     assert out == "t1 hit the fence\n[0 100]\n"
+
+
+def test_setbg_paints_the_page_in_the_recording_and_the_pictures(project: Project) -> None:
+    project.run('pd fd 10 setbg "black pe fd 10')
+    recording = project.page.recording
+    assert (recording.background_at(0), recording.background_at()) == (0.0, 0.0)
+    project.run("", ticks=1)
+    project.run("setbg 105", ticks=1)
+    # set during tick 1's cell: tick 0 keeps black, tick 1 on is blue
+    assert project.page.recording.background_at(0) == 0.0
+    assert project.page.recording.background_at(1) == 105.0
+    # the eraser draws in the page's colour of the moment
+    assert project.page.recording.segments().color[-1] == 0.0
+    picture = Image.open(io.BytesIO(render_png(project.page.recording)))
+    assert picture.convert("RGB").getpixel((5, 5)) == rgb(105)
+    assert f'fill="{rgb_hex(rgb(105))}"' in render_svg(project.page.recording)

@@ -88,4 +88,4 @@ def timer(runtime: Any) -> float:
 @world_primitive("setbg", arity=(1, 1, 1), outputs=False)
 def setbg(runtime: Any, color_value: Value) -> None:
     """setbg n: the page's background colour."""
-    runtime.world.page.background = color_input("setbg", color_value)
+    runtime.world.page.set_background(color_input("setbg", color_value))
