@@ -7,6 +7,8 @@ runtime primitive of the same name, which compiles the list when it runs.
 
 from __future__ import annotations
 
+from typing import TypeGuard
+
 from . import nodes as n
 from .compiler import Compiler, Context, special_form
 from .sourcemap import Expr, FunctionBuilder, build
@@ -155,6 +157,7 @@ def compile_local(compiler: Compiler, fb: FunctionBuilder, context: Context, cal
         return _fallback(compiler, fb, context, call)
     names: list[str] = []
     for argument in call.args:
+        assert isinstance(argument, n.Literal)  # checked above, with the rest
         value = argument.value
         names.extend(str(v).lower() for v in (value if type(value) is tuple else (value,)))
     for name in names:
@@ -168,6 +171,7 @@ def compile_let(compiler: Compiler, fb: FunctionBuilder, context: Context, call:
     (bindings,) = call.args
     if not statement or not _is_literal_list(bindings):
         return _fallback(compiler, fb, context, call)
+    assert bindings.list_source is not None  # what _is_literal_list checked
     pairs = let_pairs(bindings.list_source.items, compiler.environment.arity_of,
                       context.local_names)
     if isinstance(pairs, n.Fault):
@@ -235,9 +239,9 @@ def _indented_block(compiler: Compiler, fb: FunctionBuilder, context: Context,
     fb.depth -= 1
 
 
-def _is_literal_list(tree: n.Token) -> bool:
+def _is_literal_list(tree: n.Token) -> TypeGuard[n.Literal]:
     return isinstance(tree, n.Literal) and tree.list_source is not None
 
 
-def _is_literal_word(tree: n.Token) -> bool:
+def _is_literal_word(tree: n.Token) -> TypeGuard[n.Literal]:
     return isinstance(tree, n.Literal) and type(tree.value) is str

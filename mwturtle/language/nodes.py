@@ -110,7 +110,7 @@ class Operator(Token):
 
     op: str = ""
     left: Token | None = None
-    right: Token | None = None
+    right: Token = field(kw_only=True)  # always there: required, so it needs no default
 
 
 @dataclass(frozen=True, slots=True)

@@ -119,14 +119,12 @@ def _token(tok: LarkToken) -> n.Token:
 
 def _list_literal(tree: Tree, text: str) -> n.ListLiteral:
     opening, *inner, closing = tree.children
+    assert isinstance(opening, LarkToken) and isinstance(closing, LarkToken)  # the brackets
     items = [t for t in _convert(inner, text) if not isinstance(t, n.Newline)]
     return n.ListLiteral(
         value=_list_value(items, text),
         items=tuple(_mark_unary_minus(items)),
-        line=opening.line,
-        column=opening.column,
-        start=opening.start_pos,
-        end=closing.end_pos,
+        **{**_where(opening), "end": closing.end_pos},  # from `[` to just past `]`
     )
 
 

@@ -62,8 +62,9 @@ def list_word(text: str) -> Value:
 
 def format_number(number: int | float) -> str:
     """Gives the number as Logo prints it: integers without a point, 15 significant digits."""
-    if type(number) is int:
-        return str(number)
+    # `.__class__ is`, as in format_value; an isinstance test would cost more for each float.
+    if number.__class__ is not float:
+        return str(number)  # an int
     if math.isnan(number):
         return "nan"
     if math.isinf(number):
@@ -79,12 +80,12 @@ def format_number(number: int | float) -> str:
 
 def format_value(value: Value, *, top: bool = True, brackets: bool = False) -> str:
     """Gives the printed form: `print` drops a list's outer brackets, `show` keeps them."""
-    kind = type(value)
-    if kind is str:
+    # `.__class__ is`, not isinstance: exact types, as fast as `type()`, and mypy narrows on it.
+    if value.__class__ is str:
         return value
-    if kind is int or kind is float:
+    if value.__class__ is int or value.__class__ is float:
         return format_number(value)
-    if kind is tuple:
+    if value.__class__ is tuple:
         inner = " ".join(format_value(item, top=False) for item in value)
         return inner if top and not brackets else f"[{inner}]"
     return str(value)
@@ -107,9 +108,8 @@ def equal(a: Value, b: Value) -> bool:
     number_a, number_b = as_number(a), as_number(b)
     if number_a is not None and number_b is not None:
         return number_a == number_b
-    kind_a, kind_b = type(a), type(b)
-    if kind_a is tuple or kind_b is tuple:
-        if kind_a is not kind_b or len(a) != len(b):
+    if a.__class__ is tuple or b.__class__ is tuple:
+        if a.__class__ is not tuple or b.__class__ is not tuple or len(a) != len(b):
             return False
         return all(equal(x, y) for x, y in zip(a, b, strict=True))
     return format_value(a).lower() == format_value(b).lower()

@@ -72,7 +72,8 @@ def _raise_output(value: Value) -> None:
     raise OutputSignal(value)
 
 
-def _fault(kind: str, hint: str | None = None, **data: str) -> None:
+def _fault(kind: str, hint: str | None = None, **data: Any) -> None:
+    # Any, as LogoError's own **data: a Fault's words (`name`, `text`) go through as they are.
     raise LogoError(kind, hint=hint, **data)
 
 

@@ -21,10 +21,9 @@ _INT64 = 2**63
 
 def number(name: str, value: Value) -> int | float:
     """Gives the value as a number, or raises `name doesn't like ... as input`."""
-    kind = type(value)
-    if kind is int or kind is float:
+    if value.__class__ is int or value.__class__ is float:
         return value
-    converted = as_number(value) if kind is str else None
+    converted = as_number(value) if value.__class__ is str else None
     if converted is None:
         raise doesnt_like(name, value)
     return converted
@@ -33,11 +32,11 @@ def number(name: str, value: Value) -> int | float:
 def integer(name: str, value: Value) -> int:
     """Gives the value as an integer (3.0 is 3), or raises the Logo error."""
     converted = number(name, value)
-    if type(converted) is float:
-        if not converted.is_integer():
-            raise doesnt_like(name, value)
-        return int(converted)
-    return converted
+    if converted.__class__ is int:
+        return converted
+    if not float.is_integer(converted):  # a float: `number` gives only int and float
+        raise doesnt_like(name, value)
+    return int(converted)
 
 
 def _fit(result: int | float) -> int | float:
@@ -250,7 +249,7 @@ def abs_(a: Value) -> int | float:
 
 
 @primitive("int", arity=(1, 1, 1))
-def int_(a: Value) -> int:
+def int_(a: Value) -> int | float:
     """int a: a with its fraction dropped, toward zero (int -3.7 is -3)."""
     value = number("int", a)
     if isinstance(value, float) and not math.isfinite(value):
@@ -259,7 +258,7 @@ def int_(a: Value) -> int:
 
 
 @primitive("round", arity=(1, 1, 1))
-def round_(a: Value) -> int:
+def round_(a: Value) -> int | float:
     """round a: the nearest integer; halves round away from zero (round 2.5 is 3)."""
     value = number("round", a)
     if isinstance(value, float) and not math.isfinite(value):
