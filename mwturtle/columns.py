@@ -75,8 +75,8 @@ class Columns:
         view.flags.writeable = False
         return view
 
-    def value(self, name: str, row: int) -> object:
-        """Give one stored value; negative rows count from the end."""
+    def value(self, name: str, row: int) -> int | float:
+        """Give one stored value, as a Python number; negative rows count from the end."""
         if row < 0:
             row += self.length
         if not 0 <= row < self.length:

@@ -200,10 +200,10 @@ class Project:
             if entry.ticks_run:
                 page = self.page
                 end = page.tick + entry.ticks_run
-                error = _unless_stopped(self._run_ticks, entry.ticks_run)
+                tick_error = _unless_stopped(self._run_ticks, entry.ticks_run)
                 expected = entry.failed_in == "ticks" and page.tick == end
-                if error is not None and not expected:
-                    surprise = surprise or error
+                if tick_error is not None and not expected:
+                    surprise = surprise or tick_error
         finally:
             self.page.record()
             self.interpreter.take_output()

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike, DTypeLike, NDArray
 
 from .columns import Columns
 from .recording_schema import (
@@ -247,7 +247,11 @@ class Recording:
         self._segments.extend(count - skipped, {**kept, "tick": tick})
 
     def _default_start_tick(
-        self, tick: int, turtle: ArrayLike, x0: ArrayLike, y0: ArrayLike
+        self,
+        tick: int,
+        turtle: int | NDArray[np.integer],
+        x0: float | NDArray[np.floating],
+        y0: float | NDArray[np.floating],
     ) -> NDArray[np.int64]:
         """Give the tick each segment's start point was reached (scalars or arrays).
 
@@ -281,8 +285,8 @@ class Recording:
         turtles = np.asarray(turtles, dtype=np.int32).reshape(-1)
         count = len(turtles)
 
-        def column(values: ArrayLike, dtype: type) -> NDArray:
-            array = np.asarray(values, dtype=dtype)
+        def column(values: ArrayLike, dtype: DTypeLike) -> NDArray:
+            array: NDArray = np.asarray(values, dtype=dtype)
             if array.ndim == 0:
                 return np.full(count, array)  # a scalar holds for every turtle
             if array.shape != (count,):
@@ -381,7 +385,11 @@ class Recording:
             if chosen.any():
                 self.add_segments(
                     int(tick),
-                    *(segments[name][chosen] for name in ("turtle", "x0", "y0", "x1", "y1")),
+                    segments["turtle"][chosen],
+                    segments["x0"][chosen],
+                    segments["y0"][chosen],
+                    segments["x1"][chosen],
+                    segments["y1"][chosen],
                     segments["color"][chosen],
                     segments["width"][chosen],
                     start_tick=segments["start_tick"][chosen],
@@ -390,7 +398,10 @@ class Recording:
             if rows.any():
                 self.add_frame(
                     int(tick),
-                    *(frames[name][rows] for name in ("turtle", "x", "y", "heading")),
+                    frames["turtle"][rows],
+                    frames["x"][rows],
+                    frames["y"][rows],
+                    frames["heading"][rows],
                     frames["visible"][rows],
                     frames["size"][rows],
                     frames["color"][rows],
@@ -462,7 +473,7 @@ class Recording:
         self._dropped_segments += gone
         in_force = self._frame_index(horizon)
         if in_force > 0:
-            rows_gone = self._frames.value("start", in_force) - self._dropped_rows
+            rows_gone = int(self._frames.value("start", in_force)) - self._dropped_rows
             self._frames.drop_front(in_force)
             self._rows.drop_front(rows_gone)
             self._dropped_rows += rows_gone

@@ -44,7 +44,8 @@ def _checked_observer(recording: Recording, observer: int | None) -> int | None:
 
 def observed_segments(recording: Recording, segments: Segments, observer: int | None) -> Segments:
     """Give `segments` (from `recording`) mapped into the observer's frame; None: the page."""
-    if _checked_observer(recording, observer) is None or not len(segments):
+    observer = _checked_observer(recording, observer)
+    if observer is None or not len(segments):
         return segments
     starts = recording.pose_track(observer, segments.start_tick)
     ends = recording.pose_track(observer, segments.tick)
@@ -57,7 +58,8 @@ def observed_segments(recording: Recording, segments: Segments, observer: int | 
 
 def observed_frame(recording: Recording, frame: Frame, observer: int | None, tick: int) -> Frame:
     """Give `frame`, the turtles' state at `tick`, mapped into the observer's frame."""
-    if _checked_observer(recording, observer) is None or not len(frame):
+    observer = _checked_observer(recording, observer)
+    if observer is None or not len(frame):
         return frame
     pose = recording.pose_track(observer, np.array([tick]))
     if pose is None:

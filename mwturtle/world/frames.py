@@ -172,6 +172,7 @@ def points_to_parent(
     radians = np.radians(np.asarray(heading, dtype=np.float64))
     sine, cosine = np.sin(radians), np.cos(radians)
     right, ahead = np.asarray(right, dtype=np.float64), np.asarray(ahead, dtype=np.float64)
+    x, y = np.asarray(x, dtype=np.float64), np.asarray(y, dtype=np.float64)
     return x + right * cosine + ahead * sine, y - right * sine + ahead * cosine
 
 
@@ -184,13 +185,15 @@ def points_to_local(
     """
     radians = np.radians(np.asarray(heading, dtype=np.float64))
     sine, cosine = np.sin(radians), np.cos(radians)
-    dx = np.asarray(px, dtype=np.float64) - x
-    dy = np.asarray(py, dtype=np.float64) - y
+    dx = np.asarray(px, dtype=np.float64) - np.asarray(x, dtype=np.float64)
+    dy = np.asarray(py, dtype=np.float64) - np.asarray(y, dtype=np.float64)
     return dx * cosine - dy * sine, dx * sine + dy * cosine
 
 
 def headings_to_local(heading: ArrayLike, frame_heading: ArrayLike) -> NDArray[np.float64]:
     """Give headings expressed relative to frames with the given headings, in [0, 360)."""
-    local = np.mod(np.asarray(heading, dtype=np.float64) - frame_heading, 360.0)
+    local = np.mod(
+        np.asarray(heading, dtype=np.float64) - np.asarray(frame_heading, dtype=np.float64), 360.0
+    )
     # np.mod can return 360.0 for tiny negative inputs.
     return np.where(local >= 360.0, 0.0, local)

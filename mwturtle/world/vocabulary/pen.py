@@ -40,10 +40,10 @@ def pendown_p(runtime: Any) -> str:
 
 
 def color_input(primitive_name: str, value: Value) -> float:
-    if type(value) is tuple:
+    if isinstance(value, tuple):
         raise doesnt_like(primitive_name, value)
     try:
-        return color_number(value if type(value) is not str else value.lower())
+        return color_number(value.lower() if isinstance(value, str) else value)
     except (ValueError, TypeError):
         raise doesnt_like(primitive_name, value) from None
 
