@@ -2,12 +2,14 @@
 
 Every generated expression keeps the span of the tree node it was made from. When
 something fails, the traceback's instruction position (Python 3.11's column positions)
-leads back through those spans to the Logo line and column, and to the procedure.
+leads back through those spans to the Logo line and column, and to the procedure. Python
+3.10 has no column positions: there the traceback's line picks the widest span on it.
 """
 
 from __future__ import annotations
 
 import itertools
+import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from types import CodeType, TracebackType
@@ -92,21 +94,25 @@ class FunctionBuilder:
 
 def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
     """Fills in line, column and procedure from the innermost generated frame."""
-    innermost: tuple[CodeType, int] | None = None
+    innermost: tuple[CodeType, int, int | None] | None = None
     while traceback is not None:
         code = traceback.tb_frame.f_code
         if code.co_filename in _SOURCE_MAPS:
-            innermost = (code, traceback.tb_lasti)
+            innermost = (code, traceback.tb_lasti, traceback.tb_lineno)
         traceback = traceback.tb_next
     if innermost is None:
         return error
-    code, last_instruction = innermost
+    code, last_instruction, line = innermost
     source_map = _SOURCE_MAPS[code.co_filename]
-    positions = list(code.co_positions())
-    index = last_instruction // 2
-    if index >= len(positions):
-        return error
-    line, _end_line, start, end = positions[index]
+    start: int | None = None
+    end: int | None = None
+    if sys.version_info >= (3, 11):
+        positions = list(code.co_positions())
+        index = last_instruction // 2
+        if index >= len(positions):
+            return error
+        line, _end_line, start, end = positions[index]
+    # (Python 3.10 has no column positions: the line alone picks its widest span, below.)
     best: n.Token | None = None
     best_width = None
     for span_start, span_end, node in source_map.lines.get(line or -1, []):
