@@ -2,14 +2,12 @@
 
 Every generated expression keeps the span of the tree node it was made from. When
 something fails, the traceback's instruction position (Python 3.11's column positions)
-leads back through those spans to the Logo line and column, and to the procedure. Python
-3.10 has no column positions: there the traceback's line picks the widest span on it.
+leads back through those spans to the Logo line and column, and to the procedure.
 """
 
 from __future__ import annotations
 
 import itertools
-import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from types import CodeType, TracebackType
@@ -104,15 +102,11 @@ def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
         return error
     code, last_instruction, line = innermost
     source_map = _SOURCE_MAPS[code.co_filename]
-    start: int | None = None
-    end: int | None = None
-    if sys.version_info >= (3, 11):
-        positions = list(code.co_positions())
-        index = last_instruction // 2
-        if index >= len(positions):
-            return error
-        line, _end_line, start, end = positions[index]
-    # (Python 3.10 has no column positions: the line alone picks its widest span, below.)
+    positions = list(code.co_positions())
+    index = last_instruction // 2
+    if index >= len(positions):
+        return error
+    line, _end_line, start, end = positions[index]
     best: n.Token | None = None
     best_width = None
     for span_start, span_end, node in source_map.lines.get(line or -1, []):
