@@ -249,6 +249,13 @@ class Interpreter(Environment):
         tokens = self.namespace["_list_sources"].get(value)
         return list(tokens) if tokens is not None else tokens_of_value(value)
 
+    def list_position(self, value: tuple) -> tuple[int | None, int | None]:
+        """Gives where a list was written (line, column of its first item), if it was."""
+        tokens = self.namespace["_list_sources"].get(value)
+        if tokens and tokens[0].line:
+            return tokens[0].line, tokens[0].column
+        return None, None
+
     def _compiled(self, cache: dict, value: tuple, **mode: bool) -> Callable[[], Any]:
         """Gives a list's function from `cache`, compiling it (in `mode`) the first time."""
         function = cache.get(value)

@@ -207,7 +207,13 @@ def _when(runtime: Any, condition: tuple, body: tuple) -> Iterator[int]:
     from false to true (so a lasting condition fires once, not every tick)."""
     was_true = False
     while True:
-        now_true = truth(runtime.compiled_list(condition)(), "when")
+        value = runtime.compiled_list(condition)()
+        try:
+            now_true = truth(value, "when")
+        except LogoError as error:
+            # The test ran fine but gave no true/false: point at the condition list.
+            line, column = runtime.list_position(condition)
+            raise error.locate(line, column, None) from None
         if now_true and not was_true:
             runtime.check_result(runtime.compiled_commands(body)())
         was_true = now_true

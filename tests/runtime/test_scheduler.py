@@ -169,3 +169,9 @@ def test_a_process_error_is_located_in_its_list() -> None:
     project = Project()
     out = project.run('newturtle "a\nforever [fd 1 3]', ticks=1)
     assert out == "a (tick 1): line 2, column 15: You don't say what to do with 3\n"
+
+
+def test_a_when_condition_that_is_not_true_or_false_points_at_the_condition() -> None:
+    project = Project()
+    out = project.run('newturtle "a\nwhen [1] [print 1]', ticks=1)
+    assert out == "a (tick 1): line 2, column 7: when doesn't like 1 as input\n"
