@@ -180,6 +180,9 @@ class Page:
             self._segments.append(
                 (tick, start_tick, turtle.index, *piece_start, *piece_end, color, turtle.pen_size)
             )
+        if len(self._segments) > FLUSH_ROWS:
+            # A long loop in one cell draws within one tick: keep the buffer bounded too.
+            self.flush()
 
     def _wrapped_pieces(
         self, start: tuple[float, float], end: tuple[float, float]

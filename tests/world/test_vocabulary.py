@@ -11,6 +11,7 @@ from mwturtle import LogoError, Project
 from mwturtle.views.png import render_png
 from mwturtle.views.svg import render_svg
 from mwturtle.world.colors import rgb, rgb_hex
+from mwturtle.world.page import FLUSH_ROWS
 
 
 @pytest.fixture
@@ -141,3 +142,11 @@ def test_setbg_paints_the_page_in_the_recording_and_the_pictures(project: Projec
     picture = Image.open(io.BytesIO(render_png(project.page.recording)))
     assert picture.convert("RGB").getpixel((5, 5)) == rgb(105)
     assert f'fill="{rgb_hex(rgb(105))}"' in render_svg(project.page.recording)
+
+
+def test_a_long_drawing_loop_in_one_cell_goes_to_the_recording_as_it_draws(
+    project: Project,
+) -> None:
+    project.run(f"pd repeat {FLUSH_ROWS + 10} [fd 1 rt 1]")
+    assert len(project.page._segments) < FLUSH_ROWS  # the buffer stayed bounded
+    assert project.page.recording.segment_count == FLUSH_ROWS + 10
