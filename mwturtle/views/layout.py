@@ -22,10 +22,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..recording import Frame, Segments
+from ..recording import Frame, Recording, Segments
 from ..world.colors import ColorLike, rgb
 from ..world.frames import points_to_parent
-from .observer import Scene
+from .observer import Scene, observe
 
 TURTLE_HEIGHT = 16.0  # page units at size 1: tip to base
 TURTLE_WIDTH = 0.75  # base width, as a fraction of the height
@@ -113,6 +113,37 @@ def viewport_for(
     if fitted is None:
         return page_viewport(page_width, page_height, width, height)
     return fitted
+
+
+@dataclass(frozen=True)
+class Picture:
+    """What a static view draws and how: the scene, its viewport, the page's colour."""
+
+    scene: Scene
+    viewport: Viewport
+    background: RGB
+
+
+def picture(
+    recording: Recording,
+    tick: int | None,
+    observer: int | None,
+    width: int,
+    height: int,
+    *,
+    fit: bool,
+    background: ColorLike | RGB | None,
+) -> Picture:
+    """Give the picture the PNG and SVG renderers draw: the scene at `tick` from `observer`,
+    its viewport, and the background (the page's recorded colour unless one is given)."""
+    if width < 1 or height < 1:
+        raise ValueError(f"image size {width}x{height} is empty")
+    scene = observe(recording, tick, observer)
+    viewport = viewport_for(
+        scene, recording.page_width, recording.page_height, width, height, fit=fit
+    )
+    paint = recording.background_at(scene.tick) if background is None else background
+    return Picture(scene, viewport, background_rgb(paint))
 
 
 def background_rgb(background: ColorLike | RGB) -> RGB:

@@ -12,8 +12,8 @@ from PIL import Image, ImageDraw
 
 from ..recording import Recording
 from ..world.colors import ColorLike
-from .layout import RGB, Viewport, background_rgb, trail_strokes, turtle_shapes, viewport_for
-from .observer import Scene, observe
+from .layout import RGB, Viewport, picture, trail_strokes, turtle_shapes
+from .observer import Scene
 
 SUPERSAMPLE = 4
 MAX_SUPERSAMPLED_PIXELS = 40_000_000  # a big export draws at a smaller factor instead
@@ -67,16 +67,12 @@ def render_image(
     """Give the view at `tick` (default: the last) from `observer` (None: the page) as an
     RGB Pillow image; `fit` scales everything drawn to fill it; `background` overrides the
     page's recorded colour (`setbg`)."""
-    if width < 1 or height < 1:
-        raise ValueError(f"image size {width}x{height} is empty")
-    scene = observe(recording, tick, observer)
-    viewport = viewport_for(
-        scene, recording.page_width, recording.page_height, width, height, fit=fit
+    view = picture(
+        recording, tick, observer, width, height, fit=fit, background=background
     )
     factor = _supersample(width, height)
-    paint = recording.background_at(scene.tick) if background is None else background
-    large = Image.new("RGB", (width * factor, height * factor), background_rgb(paint))
-    draw_scene(large, scene, viewport.scaled(factor))
+    large = Image.new("RGB", (width * factor, height * factor), view.background)
+    draw_scene(large, view.scene, view.viewport.scaled(factor))
     if factor == 1:
         return large
     return large.resize((width, height), Image.Resampling.LANCZOS)

@@ -13,8 +13,7 @@ from numpy.typing import NDArray
 
 from ..recording import Recording
 from ..world.colors import ColorLike, rgb_hex
-from .layout import RGB, background_rgb, trail_strokes, turtle_shapes, viewport_for
-from .observer import observe
+from .layout import RGB, picture, trail_strokes, turtle_shapes
 
 DECIMALS = 2  # a hundredth of a pixel is finer than any screen
 
@@ -43,17 +42,14 @@ def render_svg(
 ) -> str:
     """Give the SVG document of the view at `tick` (default: the last) from `observer`
     (None: the page); the options are those of `render_png`."""
-    if width < 1 or height < 1:
-        raise ValueError(f"image size {width}x{height} is empty")
-    scene = observe(recording, tick, observer)
-    viewport = viewport_for(
-        scene, recording.page_width, recording.page_height, width, height, fit=fit
+    view = picture(
+        recording, tick, observer, width, height, fit=fit, background=background
     )
-    paint = recording.background_at(scene.tick) if background is None else background
+    scene, viewport = view.scene, view.viewport
     lines = [
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
         f'viewBox="0 0 {width} {height}">',
-        f'<rect width="{width}" height="{height}" fill="{rgb_hex(background_rgb(paint))}"/>',
+        f'<rect width="{width}" height="{height}" fill="{rgb_hex(view.background)}"/>',
         '<g class="trails" fill="none" stroke-linecap="round" stroke-linejoin="round">',
     ]
     for stroke in trail_strokes(scene.segments, viewport):
