@@ -31,6 +31,8 @@ MESSAGES: dict[str, str] = {
     "bad_to": "to doesn't like {value} as input",
     "is_primitive": "{name} is a primitive",
     "stopped": "Stopped!",
+    "too_deep": "this instruction nests too deeply (thousands of levels inside each other)",
+    "list_too_deep": "lists nested more than {depth} deep",
     "custom": "{text}",
 }
 

@@ -22,9 +22,8 @@ Namespace names the generated code expects: ``_V`` the variables, ``_RT`` the ru
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from . import nodes as n
@@ -45,6 +44,17 @@ OPERATORS = {
     ">=": "_ge",
 }
 BOOL_OPERATORS = {op: f"{name}_b" for op, name in OPERATORS.items() if op in "= <> < > <= >="}
+
+# CPython 3.11 refuses a function with more than 20 statically nested blocks (`for`, `while`,
+# `try`; an `except ... as` body counts two), a source indented more than 100 levels, a
+# statement with more than 200 nested parentheses. The generated code stays well inside:
+HOIST_DEPTH = 6  # a block indented deeper becomes a function of its own, called in its place
+SPILL_DEPTH = 8  # an expression nested deeper computes its inputs into temporaries first
+INLINE_DEPTH = 3  # `ifelse` expressions are written inside each other at most this deep
+# A list or word constant bigger than this, or nested deeper, or holding an infinite number,
+# reaches the function as a value (a keyword default), not as Python text.
+CONSTANT_TEXT = 10_000
+CONSTANT_DEPTH = 20
 
 
 class OutputSignal(Exception):  # noqa: N818 - a signal, not an error
@@ -82,8 +92,15 @@ class Environment:
 
 
 def python_name(prefix: str, name: str) -> str:
-    """Gives the identifier of a procedure in the namespace (`v-sum` → ``U_v_2d_sum``)."""
-    return prefix + re.sub(r"\W", lambda m: f"_{ord(m.group()):x}_", name)
+    """Gives the identifier of a procedure in the namespace (`v-sum` → ``U_v_2d_sum``).
+
+    One injective mapping: ASCII letters and digits stay, every other character (``_``
+    included, so an unescaped ``_`` never occurs) becomes ``_<hex code point>_``. The result
+    is pure ASCII, so Python's NFKC folding of identifiers cannot merge two names (``ﬁ`` and
+    ``fi``), and every Logo name, even ``²`` or a NUL, gives a valid identifier."""
+    return prefix + "".join(
+        char if char.isascii() and char.isalnum() else f"_{ord(char):x}_" for char in name
+    )
 
 
 # --- the compiler ----------------------------------------------------------------------------
@@ -122,6 +139,9 @@ class Compiler:
     def __init__(self, environment: Environment, namespace: dict) -> None:
         self.environment = environment
         self.namespace = namespace
+        # Tree depths already measured (by id, with the tree itself to check the id).
+        self._depths: dict[int, tuple[n.Token, int]] = {}
+        self._inline_nesting = 0
 
     # entry points
 
@@ -135,6 +155,7 @@ class Compiler:
     ) -> Callable:
         """Gives the Python function of a procedure (inputs bound dynamically); with
         `generator`, the version that processes run, which can suspend at `wait`."""
+        self._depths.clear()
         local_names = frozenset(inputs) | _let_names(body)
         context = Context(
             "procedure", procedure=name, local_names=local_names, generator=generator
@@ -187,7 +208,7 @@ class Compiler:
             if not inputs and not uses_locals:
                 fb.emit("pass")
         fb.depth -= 1
-        return fb.finish(self.namespace, name, function_name)
+        return self.finish(fb, name, function_name)
 
     def compile_list(
         self,
@@ -202,6 +223,7 @@ class Compiler:
         `commands`, every instruction must be a command (a process body: a value left over
         is an error at its place); with `generator`, also a generator function that
         suspends at `wait`."""
+        self._depths.clear()
         commands = commands or generator or toplevel
         context = Context("toplevel" if toplevel else "list", generator=generator)
         trees = treeify(tokens, self.environment.arity_of)
@@ -222,7 +244,20 @@ class Compiler:
             fb.emit(build(["return ", self.raw_value(fb, context, trees[-1])]))
         else:
             self.statements(fb, context, trees)
-        return fb.finish(self.namespace, None, function_name)
+        return self.finish(fb, None, function_name)
+
+    def finish(self, fb: FunctionBuilder, procedure: str | None, name: str) -> Callable:
+        """Gives the function a builder holds; its bound values (hoisted blocks, constants
+        with no Python text) become keyword-only parameters with those defaults."""
+        if fb.bound:
+            opened = fb.lines[0].removesuffix("):")
+            separator = "" if opened.endswith("(") else ", "
+            keywords = ", ".join(f"{key}=None" for key in fb.bound)
+            fb.lines[0] = f"{opened}{separator}*, {keywords}):"
+        function = fb.finish(self.namespace, procedure, name)
+        if fb.bound:
+            function.__kwdefaults__ = dict(fb.bound)
+        return function
 
     # statements
 
@@ -230,7 +265,17 @@ class Compiler:
         if not trees:
             fb.emit("pass")
         for tree in trees:
-            self.statement(fb, context, tree)
+            lines, depth = len(fb.lines), fb.depth
+            try:
+                self.statement(fb, context, tree)
+            except RecursionError:
+                # Nested past what the compiler's own recursion reaches (thousands of levels):
+                # the instruction is an error where it stands, those before it still run.
+                del fb.lines[lines:]
+                for line in [line for line in fb.spans if line > lines]:
+                    del fb.spans[line]
+                fb.depth = depth
+                fb.emit("_fault('too_deep')", tree)
 
     def statement(self, fb: FunctionBuilder, context: Context, tree: n.Token) -> None:
         if isinstance(tree, n.Fault):
@@ -273,7 +318,7 @@ class Compiler:
         self, fb: FunctionBuilder, context: Context, tree: n.Token, caller: str = "?"
     ) -> Expr:
         if isinstance(tree, n.Literal):
-            return build([self.constant(tree)], tree)
+            return build([self.constant(fb, tree)], tree)
         if isinstance(tree, n.VarRef):
             return build([f"V[{tree.name!a}]"], tree)
         if isinstance(tree, n.Operator):
@@ -284,23 +329,62 @@ class Compiler:
             return build([f"({_raise_fault(tree)})"], tree)
         raise TypeError(f"no compile rule for {type(tree).__name__}")
 
-    def constant(self, literal: n.Literal) -> str:
+    def constant(self, fb: FunctionBuilder, literal: n.Literal) -> str:
         value = literal.value
         if type(value) is tuple:
             if literal.list_source is not None:
                 self.namespace["_list_sources"].setdefault(value, literal.list_source.items)
-            return ascii(value)
+            return ascii(value) if _writable(value) else _bind(fb, "c", value)
         if type(value) is float:
             finite = math.isfinite(value)
             return repr(value) if finite else f"float({str(value)!r})"
+        if type(value) is str and len(value) > CONSTANT_TEXT:
+            return _bind(fb, "c", value)
         return ascii(value)
 
     def operator(self, fb: FunctionBuilder, context: Context, tree: n.Operator) -> Expr:
-        right = self.expression(fb, context, tree.right, tree.op)
         if tree.left is None:
+            (right,) = self.inputs(fb, context, tree, [tree.right], tree.op)
             return build(["_neg(", right, ")"], tree)
-        left = self.expression(fb, context, tree.left, tree.op)
+        left, right = self.inputs(fb, context, tree, [tree.left, tree.right], tree.op)
         return build([OPERATORS[tree.op], "(", left, ", ", right, ")"], tree)
+
+    def inputs(
+        self, fb: FunctionBuilder, context: Context, tree: n.Token,
+        arguments: Sequence[n.Token], caller: str,
+    ) -> list[Expr]:
+        """The expressions of a call's or operator's inputs, left to right. Past
+        `SPILL_DEPTH` each input is first computed into a temporary, in order (so Logo's
+        left-to-right evaluation holds), and the call nests no deeper than its inputs."""
+        if self.depth(tree) <= SPILL_DEPTH:
+            return [self.expression(fb, context, argument, caller) for argument in arguments]
+        spilled: list[Expr] = []
+        for argument in arguments:
+            expr = self.expression(fb, context, argument, caller)
+            if not isinstance(argument, n.Literal):
+                temporary = fb.temporary("e")
+                fb.emit(build([f"{temporary} = ", expr]))
+                expr = Expr(temporary)
+            spilled.append(expr)
+        return spilled
+
+    def depth(self, tree: n.Token) -> int:
+        """How deep calls and operators nest in a tree (1 for a leaf). Without recursion: a
+        tree may be thousands deep."""
+        pending: list[tuple[n.Token, bool]] = [(tree, False)]
+        while pending:
+            node, children_done = pending.pop()
+            known = self._depths.get(id(node))
+            if known is not None and known[0] is node:
+                continue
+            children = _children(node)
+            if children_done or not children:
+                depth = 1 + max((self._depths[id(child)][1] for child in children), default=0)
+                self._depths[id(node)] = (node, depth)
+            else:
+                pending.append((node, True))
+                pending.extend((child, False) for child in children)
+        return self._depths[id(tree)][1]
 
     def condition(
         self, fb: FunctionBuilder, context: Context, tree: n.Token, caller: str
@@ -308,8 +392,7 @@ class Compiler:
         """Gives a Python truth expression for a Logo condition (true/false words); a value
         that is neither is an error of `caller`."""
         if isinstance(tree, n.Operator) and tree.op in BOOL_OPERATORS and tree.left is not None:
-            left = self.expression(fb, context, tree.left, tree.op)
-            right = self.expression(fb, context, tree.right, tree.op)
+            left, right = self.inputs(fb, context, tree, [tree.left, tree.right], tree.op)
             return build([BOOL_OPERATORS[tree.op], "(", left, ", ", right, ")"], tree)
         value = self.expression(fb, context, tree, caller)
         return build(["_truth(", value, f", {caller!a})"], tree)
@@ -354,10 +437,10 @@ class Compiler:
             python_name(prefix, tree.name),
             "(",
         ]
-        for index, argument in enumerate(tree.args):
+        for index, argument in enumerate(self.inputs(fb, context, tree, tree.args, tree.name)):
             if index:
                 parts.append(", ")
-            parts.append(self.expression(fb, context, argument, tree.name))
+            parts.append(argument)
         parts.append("))" if suspends else ")")
         return build(parts, tree)
 
@@ -367,8 +450,32 @@ class Compiler:
             return False
         local_names = context.local_names
         trees = treeify(literal.list_source.items, self.environment.arity_of, local_names)
-        self.statements(fb, context, trees)
+        if fb.depth > HOIST_DEPTH:
+            self._hoist(fb, context, trees)
+        else:
+            self.statements(fb, context, trees)
         return True
+
+    def _hoist(self, fb: FunctionBuilder, context: Context, trees: Sequence[n.Token]) -> None:
+        """Compiles a block nested past `HOIST_DEPTH` as a function of its own, called where
+        the block stands: each function stays inside Python's limits on nesting, however
+        deep the Logo nests. It gets what the block reads of its surroundings: the saved
+        bindings and the counters of the enclosing `repeat`s."""
+        name = fb.temporary("h")
+        parameters = ", ".join(["_saved", *context.loop_counters])
+        inner = FunctionBuilder(f"def {name}({parameters}):")
+        inner.temporaries = fb.temporaries  # its names must not shadow the parameters
+        inner.emit("V = _V")
+        if context.generator:
+            inner.emit("if False: yield")  # a generator even when this part never waits
+        # `output` and `stop` leave the procedure from here as from a run list: by signal.
+        kind = "list" if context.kind == "procedure" else context.kind
+        self.statements(
+            inner, replace(context, kind=kind, loop_counters=list(context.loop_counters)), trees
+        )
+        fb.bound[name] = self.finish(inner, context.procedure, name)
+        call = f"{name}({parameters})"
+        fb.emit(f"yield from {call}" if context.generator else call)
 
     def inline_expression(
         self, fb: FunctionBuilder, context: Context, literal: n.Token
@@ -379,9 +486,52 @@ class Compiler:
         trees = treeify(literal.list_source.items, self.environment.arity_of, context.local_names)
         if len(trees) != 1 or not self._is_expression(trees[0]):
             return None
-        return self.value_of_call(fb, context, trees[0]) if isinstance(
-            trees[0], n.Call
-        ) else self.expression(fb, context, trees[0])
+        # Computed only when its turn comes (a branch, a loop's test): it must not spill into
+        # statements before it, nor nest past Python's limit on parentheses.
+        if self.depth(trees[0]) > SPILL_DEPTH or self._inline_nesting >= INLINE_DEPTH:
+            return None
+        self._inline_nesting += 1
+        try:
+            if isinstance(trees[0], n.Call):
+                return self.value_of_call(fb, context, trees[0])
+            return self.expression(fb, context, trees[0])
+        finally:
+            self._inline_nesting -= 1
+
+
+def _children(tree: n.Token) -> Sequence[n.Token]:
+    if isinstance(tree, n.Operator):
+        return (tree.right,) if tree.left is None else (tree.left, tree.right)
+    if isinstance(tree, n.Call):
+        return tree.args
+    return ()
+
+
+def _bind(fb: FunctionBuilder, stem: str, value: Any) -> str:
+    """Gives the name under which the function being built will find `value`."""
+    name = fb.temporary(stem)
+    fb.bound[name] = value
+    return name
+
+
+def _writable(value: tuple) -> bool:
+    """Whether a list constant can be written as Python text: small, shallow, finite."""
+    size = 0
+    pending: list[tuple[Any, int]] = [(value, 1)]
+    while pending:
+        item, depth = pending.pop()
+        if type(item) is tuple:
+            if depth > CONSTANT_DEPTH:
+                return False
+            size += len(item) + 1
+            pending.extend((child, depth + 1) for child in item)
+        elif type(item) is float and not math.isfinite(item):
+            return False
+        else:
+            size += len(item) if type(item) is str else 1
+        if size > CONSTANT_TEXT:
+            return False
+    return True
 
 
 def _raise_fault(fault: n.Fault) -> str:
@@ -393,11 +543,14 @@ def _raise_fault(fault: n.Fault) -> str:
 
 def _binds_locals(body: Sequence[n.Token]) -> bool:
     """Whether a body may call `local` or `let`, so the procedure keeps a list of saved values."""
-    return any(
-        (isinstance(token, n.Word) and token.name in ("local", "let"))
-        or (isinstance(token, n.ListLiteral) and _binds_locals(token.items))
-        for token in body
-    )
+    pending = [body]  # no recursion: lists may nest thousands deep
+    while pending:
+        for token in pending.pop():
+            if isinstance(token, n.Word) and token.name in ("local", "let"):
+                return True
+            if isinstance(token, n.ListLiteral):
+                pending.append(token.items)
+    return False
 
 
 def _let_names(body: Sequence[n.Token]) -> frozenset[str]:

@@ -8,6 +8,7 @@ rules, and rebuilds each list's words from the source text.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
 from dataclasses import replace
 from functools import lru_cache
 from pathlib import Path
@@ -26,6 +27,10 @@ _PARSER = Lark(
     lexer="contextual",
     maybe_placeholders=False,
 )
+
+# Lists in the text may nest this deep. Deeper nesting is an error where it starts: Python's
+# own hashing and comparing of nested tuples recurse in C and crash at about a million.
+MAX_LIST_DEPTH = 10_000
 
 
 def read(text: str) -> list[n.Token]:
@@ -72,13 +77,31 @@ def _unclosed_bracket(text: str) -> tuple[int, int]:
 
 
 def _convert(children: list, text: str) -> list[n.Token]:
-    tokens: list[n.Token] = []
-    for child in children:
-        if isinstance(child, Tree):
-            tokens.append(_list_literal(child, text))
-        else:
+    """Gives our tokens for lark's; lists nest without recursion (a cell may hold thousands of
+    brackets inside each other), up to `MAX_LIST_DEPTH`."""
+    # One frame per open list: its lark tree (None at the top), its children still to see,
+    # and its tokens so far.
+    stack: list[tuple[Tree | None, Iterator, list[n.Token]]] = [(None, iter(children), [])]
+    while True:
+        tree, pending, tokens = stack[-1]
+        for child in pending:
+            if isinstance(child, Tree):
+                if len(stack) > MAX_LIST_DEPTH:
+                    opening = child.children[0]
+                    raise LogoError(
+                        "list_too_deep",
+                        depth=MAX_LIST_DEPTH,
+                        line=getattr(opening, "line", None),
+                        column=getattr(opening, "column", None),
+                    )
+                stack.append((child, iter(child.children[1:-1]), []))
+                break
             tokens.append(_token(child))
-    return tokens
+        else:
+            stack.pop()
+            if tree is None:
+                return tokens
+            stack[-1][2].append(_list_literal(tree, tokens, text))
 
 
 def _where(tok: LarkToken) -> dict:
@@ -117,10 +140,10 @@ def _token(tok: LarkToken) -> n.Token:
     return n.Stray(text=raw, **where)
 
 
-def _list_literal(tree: Tree, text: str) -> n.ListLiteral:
-    opening, *inner, closing = tree.children
+def _list_literal(tree: Tree, inner: list[n.Token], text: str) -> n.ListLiteral:
+    opening, closing = tree.children[0], tree.children[-1]
     assert isinstance(opening, LarkToken) and isinstance(closing, LarkToken)  # the brackets
-    items = [t for t in _convert(inner, text) if not isinstance(t, n.Newline)]
+    items = [t for t in inner if not isinstance(t, n.Newline)]
     return n.ListLiteral(
         value=_list_value(items, text),
         items=tuple(_mark_unary_minus(items)),

@@ -63,6 +63,9 @@ class FunctionBuilder:
         self.spans: dict[int, list[tuple[int, int, n.Token]]] = {}
         self.depth = 1
         self.temporaries = itertools.count()
+        # Values the function reads as keyword-only parameters with these defaults: what
+        # cannot be written as Python text (see `Compiler.finish`).
+        self.bound: dict[str, object] = {}
 
     def emit(self, code: str | Expr, node: n.Token | None = None) -> None:
         expr = code if isinstance(code, Expr) else Expr(code)

@@ -84,10 +84,15 @@ class _Treeifier:
     def block(self) -> list[n.Token]:
         instructions: list[n.Token] = []
         while self.peek() is not None:
+            start = self.peek()
             try:
                 instructions.append(self.instruction())
             except _Fault as fault:
                 instructions.append(fault.node)
+                break
+            except RecursionError:  # thousands of calls or parentheses inside each other
+                assert start is not None
+                instructions.append(_fault(start, "too_deep").node)
                 break
         return instructions
 
