@@ -82,7 +82,8 @@ class FunctionBuilder:
         return f"_{stem}{next(self.temporaries)}"
 
     def finish(self, namespace: dict, procedure: str | None, name: str) -> Callable:
-        filename = f"<logo:{next(_COUNTER)}:{procedure or 'top'}>"
+        # ascii: a procedure's name may hold any character, a NUL too (no file name can)
+        filename = f"<logo:{next(_COUNTER)}:{ascii(procedure or 'top')[1:-1]}>"
         source = "\n".join(self.lines) + "\n"
         code = compile(source, filename, "exec")
         _SOURCE_MAPS[filename] = SourceMap(procedure, self.spans)
