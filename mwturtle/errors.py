@@ -39,6 +39,7 @@ MESSAGES: dict[str, str] = {
 # Hints are appended after the message: they help, they are not part of the Logo wording.
 HINTS: dict[str, str] = {
     "did_you_mean_var": "did you mean :{name} ?",
+    "running_list": "while running {value}",
     "dash_in_name": "a - between letters is part of a name; write {left} - {right} to subtract",
 }
 

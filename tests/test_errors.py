@@ -140,3 +140,27 @@ def test_any_text_gives_output_or_a_logo_error(source: str) -> None:
             assert isinstance(result, str)
     # and the project is still usable
     assert project.run("print f :x") == "2\n"
+
+
+@pytest.mark.parametrize(
+    ("source", "line", "column", "procedure"),
+    [
+        ('run (list "fd "x)', 1, 1, None),
+        ('print 1\n  run (list "fd "x)', 2, 3, None),
+        ('to f\nrun (list "fd "x)\nend\nf', 2, 1, "f"),
+        ('run (list "run (list "fd "x))', 1, 1, None),
+        ('to g :l\nrepeat 2 :l\nend\ng (list "fd "x)', 2, 1, "g"),
+    ],
+)
+def test_an_error_in_a_list_built_at_run_time_is_placed_where_it_ran(
+    source: str, line: int, column: int, procedure: str | None
+) -> None:
+    project = Project()
+    with pytest.raises(LogoError) as caught:
+        project.run(source)
+    error = caught.value
+    assert error.message == "I don't know how to x"
+    assert (error.line, error.column, error.procedure) == (line, column, procedure)
+    if "repeat" not in source:  # the lists run through `run` are named
+        assert error.hint == "while running [fd x]"
+    assert project.run("print 1+1") == "2\n"

@@ -95,21 +95,35 @@ class FunctionBuilder:
 
 
 def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
-    """Fills in line, column and procedure from the innermost generated frame."""
-    innermost: tuple[CodeType, int, int | None] | None = None
+    """Fills in line, column and procedure from the innermost generated frame that knows its
+    Logo position. A list built at run time has none (its words were never typed): the error
+    is then placed at the instruction that ran it, in the procedure that ran it."""
+    frames: list[tuple[CodeType, int]] = []
     while traceback is not None:
         code = traceback.tb_frame.f_code
         if code.co_filename in _SOURCE_MAPS:
-            innermost = (code, traceback.tb_lasti, traceback.tb_lineno)
+            frames.append((code, traceback.tb_lasti))
         traceback = traceback.tb_next
-    if innermost is None:
-        return error
-    code, last_instruction, line = innermost
-    source_map = _SOURCE_MAPS[code.co_filename]
+    procedure = None
+    for code, last_instruction in reversed(frames):
+        source_map = _SOURCE_MAPS[code.co_filename]
+        procedure = procedure or source_map.procedure
+        best = _node_at(code, last_instruction, source_map)
+        if best is not None:
+            error.node = best  # type: ignore[attr-defined]
+            error.locate(best.line, best.column, procedure)
+            return error
+    if frames:
+        error.locate(None, None, procedure)
+    return error
+
+
+def _node_at(code: CodeType, last_instruction: int, source_map: SourceMap) -> n.Token | None:
+    """The narrowest Logo node whose span holds the failing instruction, if any."""
     positions = list(code.co_positions())
     index = last_instruction // 2
     if index >= len(positions):
-        return error
+        return None
     line, _end_line, start, end = positions[index]
     best: n.Token | None = None
     best_width = None
@@ -124,9 +138,4 @@ def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
         candidates = source_map.lines.get(line or -1, [])
         if candidates:
             best = max(candidates, key=lambda span: span[1] - span[0])[2]
-    if best is not None:
-        error.node = best  # type: ignore[attr-defined]
-        error.locate(best.line, best.column, source_map.procedure)
-    else:
-        error.locate(None, None, source_map.procedure)
-    return error
+    return best

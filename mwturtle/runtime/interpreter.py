@@ -15,7 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import LogoError
+from ..errors import LogoError, hint
 from ..language import forms  # noqa: F401 - registers the inline control forms
 from ..language import nodes as n
 from ..language.compiler import (
@@ -43,6 +43,8 @@ RECURSION_LIMIT = 40_000
 # Lists run from primitives (`run :x`) re-enter the Python interpreter through C and use the
 # C stack, so their nesting gets a tighter limit of its own.
 NESTED_RUN_LIMIT = 2_000
+# An error in a list built at run time quotes the list, up to this many characters.
+RUNNING_LIST_TEXT = 80
 
 @dataclass
 class Procedure:
@@ -285,6 +287,12 @@ class Interpreter(Environment):
             if self._run_depth > NESTED_RUN_LIMIT:
                 raise LogoError("stack_overflow")
             return function()
+        except LogoError as error:
+            # The innermost list that failed; when it was built at run time (no position of
+            # its own) the error names it, placed at the instruction that ran it.
+            if not hasattr(error, "running_list"):
+                error.running_list = value  # type: ignore[attr-defined]
+            raise
         finally:
             self._run_depth -= 1
 
@@ -390,6 +398,12 @@ class Interpreter(Environment):
             raise failure
         located = locate(error, failure.__traceback__)
         self._name_as_typed(located)
+        ran = getattr(located, "running_list", None)
+        if ran is not None and located.hint is None and self.list_position(ran) == (None, None):
+            text = show_form(ran)
+            if len(text) > RUNNING_LIST_TEXT:
+                text = text[: RUNNING_LIST_TEXT - 4] + " ..."
+            located.hint = hint("running_list", value=text)
         return located
 
     def _name_as_typed(self, error: LogoError) -> None:

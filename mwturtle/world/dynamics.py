@@ -82,6 +82,9 @@ class Dynamics:
         self.initial_values: dict[str, InitialValues] = {}
         # Each turtle's state when the clock first left zero (None until then).
         self.initial_state: dict[str, dict[str, Any]] | None = None
+        # The definition of `field` that failed: the dynamics stop (the error is reported
+        # once, as a process's error stops its process) until `field` is defined again.
+        self.failed_field: Any = None
 
     # --- the clock's zero ------------------------------------------------------------------
 
@@ -112,6 +115,17 @@ class Dynamics:
 
     def __call__(self, page: Page) -> None:
         """Moves the page's turtles one tick under the field (or drifting without one)."""
+        field = self.runtime.procedures.get(FIELD)
+        if field is not None and field.definition is self.failed_field:
+            return
+        try:
+            self._step(page)
+        except LogoError as error:
+            if error.kind != "stopped" and field is not None:
+                self.failed_field = field.definition
+            raise
+
+    def _step(self, page: Page) -> None:
         has_field = self._has_field()
         if not has_field:
             for turtle in list(page.turtles.values()):

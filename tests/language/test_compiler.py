@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from mwturtle import LogoError
+from mwturtle import LogoError, Project
 from mwturtle.language.compiler import python_name
 from mwturtle.language.reader import read
 from mwturtle.language.sourcemap import _SOURCE_MAPS
@@ -61,3 +61,25 @@ def test_tokens_are_read_once_and_treeified_at_first_run() -> None:
     interpreter.run("to helper :x\noutput :x * 10\nend")
     assert interpreter.run("later") == "20\n"
     assert read("print 1")  # the reader alone needs no procedure table
+
+
+@pytest.mark.parametrize(
+    ("source", "printed"),
+    [
+        ('run (list "show (list 1e400))', "[inf]\n"),
+        ('run (list "show (list 1e400 - 1e400 -1e400))', "[nan -inf]\n"),
+        ('run (list "print 1e400 "print -1e400)', "inf\n-inf\n"),
+        ('make "x (list 1e400 [a]) run (list "show :x "show (list :x))', "[inf [a]]\n[[inf [a]]]\n"),
+    ],
+)
+def test_non_finite_numbers_in_lists_built_at_run_time_compile(source: str, printed: str) -> None:
+    assert Project().run(source) == printed
+
+
+def test_constants_python_cannot_write_reach_the_function_as_values() -> None:
+    interpreter = Interpreter()
+    deep = "[" * 30 + "]" * 30
+    interpreter.run(f"to f\nshow (list 1e400)\nshow count {deep}\nend")
+    assert interpreter.run("f") == "[inf]\n1\n"
+    function = interpreter.namespace[python_name("U_", "f")]
+    assert len(function.__kwdefaults__) == 1  # the deep list; `list 1e400` is computed

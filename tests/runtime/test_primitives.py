@@ -49,3 +49,20 @@ def test_random_and_pick_stay_in_range_and_repeat_after_rerandom() -> None:
     assert project.run("print (random 5 6)") in ("5\n", "6\n")
     with pytest.raises(LogoError, match="random doesn't like 0 as input"):
         project.run("print random 0")
+
+
+@pytest.mark.parametrize(
+    ("source", "printed"),
+    [
+        # UCBLogo: nothing is left of infinity (it prints -nan, the sign of x86's NaN)
+        ("print remainder 1e400 1 print remainder -1e400 3", "nan\nnan\n"),
+        ("print remainder 7 1e400 print modulo 1e400 1", "7\nnan\n"),
+        # exact while it can fit in 64 bits, a float from the start past that
+        ("print power 2 62 print power -2 63 print power 3 39", (
+            "4611686018427387904\n-9223372036854775808\n4052555153018976267\n")),
+        ("print power 2 64 print power 3 30000000", "1.84467440737096e+19\ninf\n"),
+        ("print power -3 30000001 print power -0.5 -2001", "-inf\n-inf\n"),
+    ],
+)
+def test_infinite_and_huge_numbers(source: str, printed: str) -> None:
+    assert Project().run(source) == printed

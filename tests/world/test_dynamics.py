@@ -473,3 +473,21 @@ def test_a_failing_field_in_a_trial_state_changes_nothing() -> None:
     ball = project.page.turtles["ball"]
     assert (ball.pose.position, ball.velocity) == ((0.0, 0.0), (1.0, 0.0))
 
+
+
+def test_a_failed_field_stops_the_dynamics_and_is_reported_once() -> None:
+    project = Project()
+    project.run(
+        'to field\noutput list 1 / 0 0\nend\nnewturtle "ball setvelocity [1 0]\n'
+        'make "n 0 forever [make "n :n + 1]'
+    )
+    with pytest.raises(LogoError, match="at tick 1"):
+        project.run("", ticks=3)
+    # later ticks: no error again, the processes go on, the dynamics stay stopped
+    assert project.run("", ticks=3) == ""
+    assert project.page.tick == 4
+    assert project.run("print :n") == "4\n"
+    assert project.page.turtles["ball"].pose.position == (0.0, 0.0)
+    # a new field starts them again
+    project.run("to field\noutput [0 0]\nend", ticks=2)
+    assert project.page.turtles["ball"].pose.position == (2.0, 0.0)

@@ -150,3 +150,12 @@ def test_a_long_drawing_loop_in_one_cell_goes_to_the_recording_as_it_draws(
     project.run(f"pd repeat {FLUSH_ROWS + 10} [fd 1 rt 1]")
     assert len(project.page._segments) < FLUSH_ROWS  # the buffer stayed bounded
     assert project.page.recording.segment_count == FLUSH_ROWS + 10
+
+
+def test_ask_of_several_turtles_outputs_all_or_nothing(project: Project) -> None:
+    project.run('newturtle "a newturtle "b')
+    assert project.run('show ask [a b] [who] ask [a b] [fd 1]') == "[a b]\n"
+    with pytest.raises(LogoError) as caught:
+        project.run('show ask [a b] [ifelse who = "a [1] [fd 0]]')
+    assert caught.value.message == "b didn't output to ask"
+    assert (caught.value.line, caught.value.column) == (1, 6)

@@ -222,7 +222,8 @@ def remainder(a: Value, b: Value) -> int | float:
     if y == 0:
         raise doesnt_like("remainder", b)
     if type(x) is float or type(y) is float:
-        return math.fmod(x, y)
+        # Nothing is left of infinity: not a number, as in UCBLogo (and as `modulo` gives).
+        return math.fmod(x, y) if math.isfinite(x) else math.nan
     magnitude = abs(x) % abs(y)
     return magnitude if x >= 0 else -magnitude
 
@@ -285,10 +286,15 @@ def power(a: Value, b: Value) -> int | float:
         raise doesnt_like("power", a)
     try:
         if type(base) is int and type(exponent) is int and exponent >= 0:
-            return _fit(base**exponent)
+            # Exact only while it can fit in 64 bits: |base| ** exponent is at least
+            # 2 ** ((bits - 1) * exponent), so past that it is a float from the start (the
+            # exact power 3 30000000 took 13 s only to become inf).
+            if (abs(base).bit_length() - 1) * exponent < 64:
+                return _fit(base**exponent)
         return float(base) ** float(exponent)
     except OverflowError:
-        return math.inf
+        odd = float(exponent).is_integer() and int(exponent) % 2 == 1
+        return -math.inf if base < 0 and odd else math.inf
 
 
 @primitive("exp", arity=(1, 1, 1))

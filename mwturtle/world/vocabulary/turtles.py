@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from ...errors import LogoError
 from ...language.values import Value
 from ...runtime.primitives import doesnt_like
 from . import current_turtle, name_input, world_primitive
@@ -88,6 +89,11 @@ def ask(runtime: Any, names: Value, instructions: Value) -> Value | None:
         return results[0]
     if all(result is None for result in results):
         return None
+    # Some output and some did not: no list can stand for that (a missing item, or a Python
+    # None inside a Logo list); the first turtle that gave nothing is named.
+    for name, result in zip(names, results, strict=True):
+        if result is None:
+            raise LogoError("didnt_output", name=name_input("ask", name), caller="ask")
     return tuple(results)
 
 
