@@ -69,7 +69,10 @@ def test_tokens_are_read_once_and_treeified_at_first_run() -> None:
         ('run (list "show (list 1e400))', "[inf]\n"),
         ('run (list "show (list 1e400 - 1e400 -1e400))', "[nan -inf]\n"),
         ('run (list "print 1e400 "print -1e400)', "inf\n-inf\n"),
-        ('make "x (list 1e400 [a]) run (list "show :x "show (list :x))', "[inf [a]]\n[[inf [a]]]\n"),
+        (
+            'make "x (list 1e400 [a]) run (list "show :x "show (list :x))',
+            "[inf [a]]\n[[inf [a]]]\n",
+        ),
     ],
 )
 def test_non_finite_numbers_in_lists_built_at_run_time_compile(source: str, printed: str) -> None:

@@ -47,7 +47,7 @@ def run_isolated(source: str, ticks: int = 0) -> dict:
         text=True,
         cwd=ROOT,
         env={**os.environ, "PYTHONPATH": str(ROOT)},
-        preexec_fn=_limit_memory,  # noqa: PLW1509 - no threads in this test process
+        preexec_fn=_limit_memory,  # no threads in this test process: preexec_fn is safe
         check=False,
     )
     assert completed.returncode == 0, completed.stderr[-2000:]

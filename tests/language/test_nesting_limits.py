@@ -70,7 +70,8 @@ def test_nested_repeats(depth: int, where: str) -> None:
         # a new list, not equal to the literal: compiled from its value (`tokens_of_value`)
         "built list": f'run fput "run (list [{body}])',
     }[where]
-    printed = run_and_check_health(project, 'make "c 0 make "s 0\n' + source + "\nprint :c print :s")
+    source = 'make "c 0 make "s 0\n' + source + "\nprint :c print :s"
+    printed = run_and_check_health(project, source)
     passes = 2 ** min(depth, 12)
     assert printed == f"{passes}\n{passes * 3 // 2}\n"
 
@@ -161,7 +162,8 @@ def test_an_ifelse_branch_runs_only_when_chosen_however_deep() -> None:
     project.run('to f :x\ntype :x\noutput :x\nend')
     deep = nest(SPILL_DEPTH + 3, "f ", "1", "")
     nested_ifelse = nest(HOIST_DEPTH + 2, "ifelse true [", f"{deep}", "] [f 0]")
-    printed = run_and_check_health(project, f"print ifelse false [{deep}] [f 7]\nprint {nested_ifelse}")
+    source = f"print ifelse false [{deep}] [f 7]\nprint {nested_ifelse}"
+    printed = run_and_check_health(project, source)
     assert printed == "77\n" + "1" * (SPILL_DEPTH + 3) + "1\n"
 
 

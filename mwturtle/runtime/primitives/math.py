@@ -285,12 +285,16 @@ def power(a: Value, b: Value) -> int | float:
     if base == 0 and exponent < 0:
         raise doesnt_like("power", a)
     try:
-        if type(base) is int and type(exponent) is int and exponent >= 0:
-            # Exact only while it can fit in 64 bits: |base| ** exponent is at least
-            # 2 ** ((bits - 1) * exponent), so past that it is a float from the start (the
-            # exact power 3 30000000 took 13 s only to become inf).
-            if (abs(base).bit_length() - 1) * exponent < 64:
-                return _fit(base**exponent)
+        # Exact only while it can fit in 64 bits: |base| ** exponent is at least
+        # 2 ** ((bits - 1) * exponent), so past that it is a float from the start (the exact
+        # power 3 30000000 took 13 s only to become inf).
+        if (
+            type(base) is int
+            and type(exponent) is int
+            and exponent >= 0
+            and (abs(base).bit_length() - 1) * exponent < 64
+        ):
+            return _fit(base**exponent)
         return float(base) ** float(exponent)
     except OverflowError:
         odd = float(exponent).is_integer() and int(exponent) % 2 == 1
