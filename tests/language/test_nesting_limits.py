@@ -130,6 +130,16 @@ def test_a_process_waits_deep_inside_the_nesting(depth: int) -> None:
     assert project.run("print :c") == "12\n"
 
 
+@pytest.mark.parametrize("depth", DEPTHS)
+def test_a_process_waits_deep_inside_carefully_and_while(depth: int) -> None:
+    project = Project()
+    attempts = nest(depth, "carefully [ ", 'wait 1 make "d :d + 1 fd "x', "] [make \"e :e + 1]")
+    waiting_whiles = whiles(depth).replace('make "c', 'wait 1 make "c')
+    project.run(f'make "d 0 make "e 0\nlaunch [{attempts}]\nlaunch [{waiting_whiles}]')
+    project.run('make "c 0', ticks=20)
+    assert project.run("print :d print :e print :c") == "1\n1\n1\n"
+
+
 @pytest.mark.parametrize("terms", [201, 1000, 5000])
 def test_long_infix_chains_and_deep_calls(terms: int) -> None:
     project = Project()
