@@ -151,11 +151,11 @@ def test_a_new_error_in_the_recomputation_is_raised_once_it_is_all_done() -> Non
     with pytest.raises(LogoError, match="v-unit can't make") as caught:
         project.set_initial("earth", position=(-50, 0))
     assert caught.value.message.startswith("field failed for sun at tick 1")
-    # the rest of the log ran: the clock, caught up towards tick 10, failed again at tick 2,
-    # and the second cell ran there
+    # the rest of the log ran: the clock, caught up to tick 10 without the dynamics (a failed
+    # field stops them, reported once, not again at every tick), and the second cell there
     assert project.replay_errors[0] is caught.value
-    assert [error.data["tick"] for error in project.replay_errors] == [1, 2]
-    assert project.run("print :after") == "2\n"
+    assert [error.data["tick"] for error in project.replay_errors] == [1]
+    assert project.run("print :after") == "10\n"
     # a value that works rebuilds the whole run
     project.set_initial("earth", position=(100, 0))
     assert project.run("print :after") == "10\n"
