@@ -48,7 +48,7 @@ BOOL_OPERATORS = {op: f"{name}_b" for op, name in OPERATORS.items() if op in "= 
 # CPython 3.11 refuses a function with more than 20 statically nested blocks (`for`, `while`,
 # `try`; an `except ... as` body counts two), a source indented more than 100 levels, a
 # statement with more than 200 nested parentheses. The generated code stays well inside:
-HOIST_DEPTH = 6  # a block indented deeper becomes a function of its own, called in its place
+HOIST_DEPTH = 8  # a block indented deeper becomes a function of its own, called in its place
 SPILL_DEPTH = 8  # an expression nested deeper computes its inputs into temporaries first
 INLINE_DEPTH = 3  # `ifelse` expressions are written inside each other at most this deep
 # A list or word constant bigger than this, or nested deeper, or holding an infinite number,
