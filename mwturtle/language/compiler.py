@@ -27,6 +27,16 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from . import nodes as n
+from .nesting import (
+    CONSTANT_TEXT,
+    HOIST_DEPTH,
+    INLINE_DEPTH,
+    SPILL_DEPTH,
+    DepthMemo,
+    bind,
+    tree_depth,
+    writable,
+)
 from .sourcemap import Expr, FunctionBuilder, build
 from .treeify import Arity, treeify
 
@@ -44,17 +54,6 @@ OPERATORS = {
     ">=": "_ge",
 }
 BOOL_OPERATORS = {op: f"{name}_b" for op, name in OPERATORS.items() if op in "= <> < > <= >="}
-
-# CPython 3.11 refuses a function with more than 20 statically nested blocks (`for`, `while`,
-# `try`; an `except ... as` body counts two), a source indented more than 100 levels, a
-# statement with more than 200 nested parentheses. The generated code stays well inside:
-HOIST_DEPTH = 8  # a block indented deeper becomes a function of its own, called in its place
-SPILL_DEPTH = 8  # an expression nested deeper computes its inputs into temporaries first
-INLINE_DEPTH = 3  # `ifelse` expressions are written inside each other at most this deep
-# A list or word constant bigger than this, or nested deeper, or holding an infinite number,
-# reaches the function as a value (a keyword default), not as Python text.
-CONSTANT_TEXT = 10_000
-CONSTANT_DEPTH = 20
 
 
 class OutputSignal(Exception):  # noqa: N818 - a signal, not an error
@@ -140,7 +139,7 @@ class Compiler:
         self.environment = environment
         self.namespace = namespace
         # Tree depths already measured (by id, with the tree itself to check the id).
-        self._depths: dict[int, tuple[n.Token, int]] = {}
+        self._depths: DepthMemo = {}
         self._inline_nesting = 0
 
     # entry points
@@ -334,12 +333,12 @@ class Compiler:
         if type(value) is tuple:
             if literal.list_source is not None:
                 self.namespace["_list_sources"].setdefault(value, literal.list_source.items)
-            return ascii(value) if _writable(value) else _bind(fb, "c", value)
+            return ascii(value) if writable(value) else bind(fb, "c", value)
         if type(value) is float:
             finite = math.isfinite(value)
             return repr(value) if finite else f"float({str(value)!r})"
         if type(value) is str and len(value) > CONSTANT_TEXT:
-            return _bind(fb, "c", value)
+            return bind(fb, "c", value)
         return ascii(value)
 
     def operator(self, fb: FunctionBuilder, context: Context, tree: n.Operator) -> Expr:
@@ -369,22 +368,8 @@ class Compiler:
         return spilled
 
     def depth(self, tree: n.Token) -> int:
-        """How deep calls and operators nest in a tree (1 for a leaf). Without recursion: a
-        tree may be thousands deep."""
-        pending: list[tuple[n.Token, bool]] = [(tree, False)]
-        while pending:
-            node, children_done = pending.pop()
-            known = self._depths.get(id(node))
-            if known is not None and known[0] is node:
-                continue
-            children = _children(node)
-            if children_done or not children:
-                depth = 1 + max((self._depths[id(child)][1] for child in children), default=0)
-                self._depths[id(node)] = (node, depth)
-            else:
-                pending.append((node, True))
-                pending.extend((child, False) for child in children)
-        return self._depths[id(tree)][1]
+        """How deep calls and operators nest in a tree (1 for a leaf)."""
+        return tree_depth(tree, self._depths)
 
     def condition(
         self, fb: FunctionBuilder, context: Context, tree: n.Token, caller: str
@@ -497,41 +482,6 @@ class Compiler:
             return self.expression(fb, context, trees[0])
         finally:
             self._inline_nesting -= 1
-
-
-def _children(tree: n.Token) -> Sequence[n.Token]:
-    if isinstance(tree, n.Operator):
-        return (tree.right,) if tree.left is None else (tree.left, tree.right)
-    if isinstance(tree, n.Call):
-        return tree.args
-    return ()
-
-
-def _bind(fb: FunctionBuilder, stem: str, value: Any) -> str:
-    """Gives the name under which the function being built will find `value`."""
-    name = fb.temporary(stem)
-    fb.bound[name] = value
-    return name
-
-
-def _writable(value: tuple) -> bool:
-    """Whether a list constant can be written as Python text: small, shallow, finite."""
-    size = 0
-    pending: list[tuple[Any, int]] = [(value, 1)]
-    while pending:
-        item, depth = pending.pop()
-        if type(item) is tuple:
-            if depth > CONSTANT_DEPTH:
-                return False
-            size += len(item) + 1
-            pending.extend((child, depth + 1) for child in item)
-        elif type(item) is float and not math.isfinite(item):
-            return False
-        else:
-            size += len(item) if type(item) is str else 1
-        if size > CONSTANT_TEXT:
-            return False
-    return True
 
 
 def _raise_fault(fault: n.Fault) -> str:

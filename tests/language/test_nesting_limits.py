@@ -13,7 +13,7 @@ from __future__ import annotations
 import pytest
 
 from mwturtle import LogoError, Project
-from mwturtle.language.compiler import HOIST_DEPTH, SPILL_DEPTH
+from mwturtle.language.nesting import HOIST_DEPTH, SPILL_DEPTH
 
 
 def nest(depth: int, opening: str, inner: str, closing: str = "]") -> str:
