@@ -31,12 +31,15 @@ MESSAGES: dict[str, str] = {
     "bad_to": "to doesn't like {value} as input",
     "is_primitive": "{name} is a primitive",
     "stopped": "Stopped!",
+    "too_deep": "this instruction nests too deeply (thousands of levels inside each other)",
+    "list_too_deep": "lists nested more than {depth} deep",
     "custom": "{text}",
 }
 
 # Hints are appended after the message: they help, they are not part of the Logo wording.
 HINTS: dict[str, str] = {
     "did_you_mean_var": "did you mean :{name} ?",
+    "running_list": "while running {value}",
     "dash_in_name": "a - between letters is part of a name; write {left} - {right} to subtract",
 }
 
