@@ -1,5 +1,6 @@
-"""Exports of a page's recording: PNG and SVG (the static renderers), an animated GIF, and a
-self-contained HTML file that plays the recording offline with the widget's own JS player.
+"""Exports of a page's recording: PNG and SVG (the static renderers), animations (GIF, WebP,
+APNG: `views.animation`), and a self-contained HTML file that plays the recording offline
+with the widget's own JS player.
 
 Nothing here imports Jupyter: the command line uses it too.
 """
@@ -7,31 +8,22 @@ Nothing here imports Jupyter: the command line uses it too.
 from __future__ import annotations
 
 import html
-import io
 import json
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from ..recording import Recording
-from ..views.png import render_image, render_png
+from ..views.animation import FPS, FRAMES, animation_ticks, render_animation
+from ..views.png import render_png
 from ..views.svg import render_svg
 from .assets import js_bundle
 from .serialization import chunk_base64
 
-GIF_FRAMES = 60  # at most, spread evenly over the recorded ticks
-GIF_FPS = 20
+GIF_FRAMES = FRAMES
+GIF_FPS = FPS
 PAGE_LABEL = "page"
-
-
-def gif_ticks(recording: Recording, frames: int = GIF_FRAMES) -> list[int]:
-    """Give the ticks a GIF shows: at most `frames`, evenly spread, the last one included."""
-    first, last = recording.horizon, recording.last_tick
-    if frames < 1:
-        raise ValueError("a GIF needs at least one frame")
-    ticks = np.unique(np.round(np.linspace(first, last, min(frames, last - first + 1))))
-    return [int(tick) for tick in ticks]
+gif_ticks = animation_ticks  # the ticks a GIF shows (its old name)
+ANIMATIONS = {".gif": "gif", ".webp": "webp", ".apng": "apng"}  # by file suffix
 
 
 def render_gif(
@@ -44,23 +36,11 @@ def render_gif(
     fps: float = GIF_FPS,
     fit: bool = False,
 ) -> bytes:
-    """Give an animated GIF of the recording, from the page or from `observer`, looping."""
-    images = [
-        render_image(recording, tick, observer, width=width, height=height, fit=fit).quantize(
-            colors=255
-        )
-        for tick in gif_ticks(recording, frames)
-    ]
-    buffer = io.BytesIO()
-    images[0].save(
-        buffer,
-        "GIF",
-        save_all=True,
-        append_images=images[1:],
-        duration=max(20, round(1000 / fps)),
-        loop=0,
+    """Give an animated GIF of the recording, from the page or from `observer`, looping
+    (`views.animation.render_animation` makes WebP and APNG the same way)."""
+    return render_animation(
+        recording, observer, "gif", width=width, height=height, frames=frames, fps=fps, fit=fit
     )
-    return buffer.getvalue()
 
 
 def render_html(
@@ -124,10 +104,11 @@ def save(
     observer: int | None = None,
     **options: Any,
 ) -> Path:
-    """Write the recording to `path` as its suffix says: .png, .svg, .gif or .html.
+    """Write the recording to `path` as its suffix says: .png, .svg, .gif, .webp (animated),
+    .apng or .html.
 
-    `options` go to the renderer (width, height, fit; frames and fps for a GIF; speed and
-    title for HTML). Gives the path.
+    `options` go to the renderer (width, height, fit; frames and fps for an animation; speed
+    and title for HTML). Gives the path.
     """
     path = Path(path)
     suffix = path.suffix.lower()
@@ -135,10 +116,12 @@ def save(
         path.write_bytes(render_png(recording, None, observer, **options))
     elif suffix == ".svg":
         path.write_text(render_svg(recording, None, observer, **options), encoding="utf-8")
-    elif suffix == ".gif":
-        path.write_bytes(render_gif(recording, observer, **options))
+    elif suffix in ANIMATIONS:
+        path.write_bytes(render_animation(recording, observer, ANIMATIONS[suffix], **options))
     elif suffix in (".html", ".htm"):
         path.write_text(render_html(recording, observer, **options), encoding="utf-8")
     else:
-        raise ValueError(f"cannot export to {path.name}: use .png, .svg, .gif or .html")
+        raise ValueError(
+            f"cannot export to {path.name}: use .png, .svg, .gif, .webp, .apng or .html"
+        )
     return path

@@ -17,6 +17,7 @@ the top left, y down).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,8 +85,8 @@ def _drawn_turtles(turtles: Frame) -> NDArray[np.bool_]:
     return np.asarray(turtles.visible, dtype=bool) & (np.asarray(turtles.size) > 0)
 
 
-def fit_viewport(scene: Scene, width: int, height: int) -> Viewport | None:
-    """Give the viewport that fits everything drawn into the image, or None if nothing is."""
+def _extent(scene: Scene) -> tuple[NDArray, NDArray]:
+    """Give the x and y of every point drawn: segment ends, and each turtle's reach."""
     segments, turtles = scene.segments, scene.turtles
     shown = _drawn_turtles(turtles)
     reach = _turtle_heights(turtles)[shown] * 2 / 3  # centroid to tip
@@ -95,6 +96,17 @@ def fit_viewport(scene: Scene, width: int, height: int) -> Viewport | None:
     ys = np.concatenate(
         [segments.y0, segments.y1, turtles.y[shown] - reach, turtles.y[shown] + reach]
     )
+    return xs, ys
+
+
+def fit_viewport(scenes: Scene | Sequence[Scene], width: int, height: int) -> Viewport | None:
+    """Give the viewport that fits everything drawn (in every scene given: the frames of an
+    animation share one) into the image, or None if nothing is."""
+    extents = [_extent(scene) for scene in ([scenes] if isinstance(scenes, Scene) else scenes)]
+    if not extents:
+        return None
+    xs = np.concatenate([x for x, _ in extents])
+    ys = np.concatenate([y for _, y in extents])
     if not len(xs):
         return None
     low_x, high_x, low_y, high_y = xs.min(), xs.max(), ys.min(), ys.max()
@@ -106,7 +118,13 @@ def fit_viewport(scene: Scene, width: int, height: int) -> Viewport | None:
 
 
 def viewport_for(
-    scene: Scene, page_width: float, page_height: float, width: int, height: int, *, fit: bool
+    scene: Scene | Sequence[Scene],
+    page_width: float,
+    page_height: float,
+    width: int,
+    height: int,
+    *,
+    fit: bool,
 ) -> Viewport:
     """Give the fitted viewport if asked for and something is drawn, else the page's."""
     fitted = fit_viewport(scene, width, height) if fit else None

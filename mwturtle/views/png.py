@@ -1,40 +1,55 @@
 """PNG of a recording at one tick, drawn with Pillow and anti-aliased by supersampling.
 
-The picture is drawn `SUPERSAMPLE` times larger each way and shrunk with a Lanczos filter:
-Pillow's own lines and polygons have hard edges. The geometry is `layout`'s, shared with SVG.
+The picture is drawn `SUPERSAMPLE` times larger each way and shrunk by averaging each block of
+pixels (`Image.reduce`, 4 ms at 640x480 where a Lanczos resize took 88 ms, with no visible
+difference for lines): Pillow's own lines and polygons have hard edges. The geometry is
+`layout`'s, shared with SVG and the ipycanvas bridge (`canvas`).
+
+The PNG is written with a palette (`palette`): the picture's own colours and their blends with
+the background, so the anti-aliased edges keep 16 shades. An RGB PNG costs Pillow about 15 ms
+to filter and compress at 640x480, a palette one about 2 ms; a picture with too many colours
+for one palette is written as RGB.
 """
 
 from __future__ import annotations
 
 import io
 
+import numpy as np
 from PIL import Image, ImageDraw
 
 from ..recording import Recording
 from ..world.colors import ColorLike
-from .layout import RGB, Viewport, picture, trail_strokes, turtle_shapes
-from .observer import Scene
+from .layout import RGB, Picture, Stroke, TurtleShape, picture, trail_strokes, turtle_shapes
+from .palette import colors_of, palette_image
 
 SUPERSAMPLE = 4
 MAX_SUPERSAMPLED_PIXELS = 40_000_000  # a big export draws at a smaller factor instead
 ROUND_JOINS_FROM = 2.0  # output pixels: thinner lines need no round joins or caps
+ZLIB_RLE = 3  # zlib.Z_RLE, as Pillow's `compress_type`
 
 
-def _supersample(width: int, height: int) -> int:
-    factor = SUPERSAMPLE
+def supersample_factor(width: int, height: int, wanted: int = SUPERSAMPLE) -> int:
+    """Give the supersampling factor for an image: `wanted`, less for a very large one."""
+    factor = wanted
     while factor > 1 and width * height * factor * factor > MAX_SUPERSAMPLED_PIXELS:
         factor -= 1
     return factor
 
 
-def draw_scene(image: Image.Image, scene: Scene, viewport: Viewport) -> None:
-    """Draw the scene's trails, then its turtles, onto `image` through `viewport`."""
+def draw_strokes(
+    image: Image.Image, strokes: list[Stroke], pixel: float, offset: tuple[int, int] = (0, 0)
+) -> None:
+    """Draw trail strokes onto `image`, shifted by -`offset` pixels; `pixel` is the size of
+    one output pixel in the image's pixels (the supersampling factor)."""
     draw = ImageDraw.Draw(image)
-    for stroke in trail_strokes(scene.segments, viewport):
+    shift = np.array(offset, dtype=np.float64)
+    for stroke in strokes:
         width = max(1, round(stroke.width))
-        rounded = stroke.width >= ROUND_JOINS_FROM * viewport.pixel
+        rounded = stroke.width >= ROUND_JOINS_FROM * pixel
         radius = stroke.width / 2
-        for polyline in stroke.polylines:
+        for points in stroke.polylines:
+            polyline = points - shift
             draw.line(
                 polyline.ravel().tolist(),
                 fill=stroke.rgb,
@@ -44,14 +59,70 @@ def draw_scene(image: Image.Image, scene: Scene, viewport: Viewport) -> None:
             if rounded:  # round caps, which also make a zero-length segment a dot
                 for x, y in (polyline[0], polyline[-1]):
                     draw.ellipse((x - radius, y - radius, x + radius, y + radius), fill=stroke.rgb)
-    outline_width = max(1, round(viewport.pixel))
-    for shape in turtle_shapes(scene.turtles, viewport):
+
+
+def draw_shapes(
+    image: Image.Image,
+    shapes: list[TurtleShape],
+    pixel: float,
+    offset: tuple[int, int] = (0, 0),
+) -> None:
+    """Draw turtle triangles onto `image`, shifted by -`offset` pixels (see `draw_strokes`)."""
+    draw = ImageDraw.Draw(image)
+    outline_width = max(1, round(pixel))
+    shift = np.array(offset, dtype=np.float64)
+    for shape in shapes:
         draw.polygon(
-            shape.points.ravel().tolist(),
+            (shape.points - shift).ravel().tolist(),
             fill=shape.fill,
             outline=shape.outline,
             width=outline_width,
         )
+
+
+def drawn_box(
+    strokes: list[Stroke], shapes: list[TurtleShape], factor: int, width: int, height: int
+) -> tuple[int, int, int, int] | None:
+    """Give the box (left, top, right, bottom) in output pixels that holds everything the
+    strokes and shapes (in pixels `factor` times smaller) touch, within the image; None if
+    nothing falls in it."""
+    points = [polyline for stroke in strokes for polyline in stroke.polylines]
+    points += [shape.points for shape in shapes]
+    if not points:
+        return None
+    every = np.concatenate(points)
+    reach = max([stroke.width for stroke in strokes] + [float(factor)]) + 2 * factor
+    low = np.floor((every.min(axis=0) - reach) / factor)
+    high = np.ceil((every.max(axis=0) + reach) / factor)
+    left, top = (int(value) for value in np.maximum(low, 0))
+    right, bottom = int(min(high[0], width)), int(min(high[1], height))
+    if left >= right or top >= bottom:
+        return None
+    return left, top, right, bottom
+
+
+def draw_picture(view: Picture, supersample: int = SUPERSAMPLE) -> Image.Image:
+    """Give a prepared picture as an RGB image, supersampled `supersample` times.
+
+    Only the box around what is drawn is supersampled (a picture in a corner of the page
+    costs that corner); the block average of `reduce` makes this the same image."""
+    width, height = view.viewport.width, view.viewport.height
+    factor = supersample_factor(width, height, supersample)
+    viewport = view.viewport.scaled(factor)
+    strokes = trail_strokes(view.scene.segments, viewport)
+    shapes = turtle_shapes(view.scene.turtles, viewport)
+    image = Image.new("RGB", (width, height), view.background)
+    box = drawn_box(strokes, shapes, factor, width, height)
+    if box is None:
+        return image
+    left, top, right, bottom = box
+    size = ((right - left) * factor, (bottom - top) * factor)
+    large = Image.new("RGB", size, view.background)
+    offset = (left * factor, top * factor)
+    draw_strokes(large, strokes, viewport.pixel, offset)
+    draw_shapes(large, shapes, viewport.pixel, offset)
+    image.paste(large.reduce(factor) if factor > 1 else large, (left, top))
+    return image
 
 
 def render_image(
@@ -67,15 +138,8 @@ def render_image(
     """Give the view at `tick` (default: the last) from `observer` (None: the page) as an
     RGB Pillow image; `fit` scales everything drawn to fill it; `background` overrides the
     page's recorded colour (`setbg`)."""
-    view = picture(
-        recording, tick, observer, width, height, fit=fit, background=background
-    )
-    factor = _supersample(width, height)
-    large = Image.new("RGB", (width * factor, height * factor), view.background)
-    draw_scene(large, view.scene, view.viewport.scaled(factor))
-    if factor == 1:
-        return large
-    return large.resize((width, height), Image.Resampling.LANCZOS)
+    view = picture(recording, tick, observer, width, height, fit=fit, background=background)
+    return draw_picture(view)
 
 
 def render_png(
@@ -89,9 +153,14 @@ def render_png(
     background: ColorLike | RGB | None = None,
 ) -> bytes:
     """Give the PNG bytes of the view at `tick` from `observer` (see `render_image`)."""
+    view = picture(recording, tick, observer, width, height, fit=fit, background=background)
+    image = draw_picture(view)
+    palette = palette_image(colors_of(view), [view.background])
     buffer = io.BytesIO()
-    image = render_image(
-        recording, tick, observer, width=width, height=height, fit=fit, background=background
-    )
-    image.save(buffer, "PNG")
+    if palette is None:
+        image.save(buffer, "PNG")
+    else:
+        # zlib's run-length strategy: half the time of the default, the same size here.
+        image = image.quantize(palette=palette, dither=Image.Dither.NONE)
+        image.save(buffer, "PNG", compress_type=ZLIB_RLE)
     return buffer.getvalue()
