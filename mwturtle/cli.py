@@ -1,6 +1,8 @@
 """The command line: `mwturtle run FILE.logo` prints what the program prints, and can
 draw the page: `--png OUT`, `--svg OUT`, from a turtle's point of view with `--observer`,
-and export the run: `--gif OUT` (animated), `--html OUT` (an offline player)."""
+and export the run: `--gif OUT`, `--webp OUT`, `--apng OUT` (animated), `--html OUT` (an
+offline player). `mwturtle --version` (or `python -m mwturtle --version`) prints the
+version."""
 
 from __future__ import annotations
 
@@ -8,14 +10,19 @@ import argparse
 import sys
 from pathlib import Path
 
+from . import __version__
 from .errors import LogoError
 from .project import Project
+from .views.animation import render_animation
 from .views.png import render_png
 from .views.svg import render_svg
+
+ANIMATIONS = ("gif", "webp", "apng")  # the --gif, --webp, --apng options
 
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="mwturtle", description=__doc__)
+    parser.add_argument("--version", action="version", version=f"mwturtle {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
     run = commands.add_parser("run", help="run a Logo file")
     run.add_argument("file", type=Path, help="the Logo program")
@@ -23,6 +30,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--png", type=Path, help="write a PNG picture of the page")
     run.add_argument("--svg", type=Path, help="write an SVG picture of the page")
     run.add_argument("--gif", type=Path, help="write an animated GIF of the run")
+    run.add_argument("--webp", type=Path, help="write an animated WebP of the run")
+    run.add_argument("--apng", type=Path, help="write an animated PNG (APNG) of the run")
     run.add_argument("--html", type=Path, help="write an HTML file that plays the run offline")
     run.add_argument(
         "--observer",
@@ -55,7 +64,8 @@ def main(argv: list[str] | None = None) -> int:
     except LogoError as error:
         print(f"{arguments.file}: {error.describe()}", file=sys.stderr)
         status = 1
-    if arguments.png or arguments.svg or arguments.gif or arguments.html:
+    animations = {kind: getattr(arguments, kind) for kind in ANIMATIONS}
+    if arguments.png or arguments.svg or arguments.html or any(animations.values()):
         recording = project.page.recording
         observer = recording.observer_at()
         if arguments.observer:
@@ -72,16 +82,16 @@ def main(argv: list[str] | None = None) -> int:
             arguments.png.write_bytes(render_png(recording, None, observer, **options))
         if arguments.svg:
             arguments.svg.write_text(render_svg(recording, None, observer, **options))
-        if arguments.gif or arguments.html:
-            from .notebook.export import render_gif, render_html  # noqa: PLC0415 - only if asked
+        for kind, path in animations.items():
+            if path:
+                path.write_bytes(render_animation(recording, observer, kind, **options))
+        if arguments.html:
+            from .notebook.export import render_html  # noqa: PLC0415 - only if asked
 
-            if arguments.gif:
-                arguments.gif.write_bytes(render_gif(recording, observer, **options))
-            if arguments.html:
-                html = render_html(
-                    recording, observer, width=width, height=height, title=arguments.file.stem
-                )
-                arguments.html.write_text(html, encoding="utf-8")
+            html = render_html(
+                recording, observer, width=width, height=height, title=arguments.file.stem
+            )
+            arguments.html.write_text(html, encoding="utf-8")
     return status
 
 

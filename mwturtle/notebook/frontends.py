@@ -11,26 +11,62 @@ manager also drops the binary buffers of comm messages. So:
 * `transport` — "auto" (default): chunks as binary buffers, except under Colab, where they
   go as base64 text; or "buffers", "base64" (also `MWTURTLE_TRANSPORT`).
 
-Detection: VS Code starts kernels with `VSCODE_PID` in their environment; in Colab the
-module `google.colab` is imported before any cell runs.
+Detection, strongest sign first:
+
+* Colab has imported `google.colab` before any cell runs.
+* VS Code's Jupyter extension defines `__vsc_ipynb_file__` (the notebook's path) in the
+  kernel's namespace when it starts the kernel, locally and under Remote, WSL or a container.
+* Otherwise the environment the kernel inherited: `VSCODE_PID` (a local VS Code), or
+  `VSCODE_CWD`, `VSCODE_IPC_HOOK_CLI`, `VSCODE_AGENT_FOLDER` (VS Code Server, remote),
+  or `TERM_PROGRAM=vscode`. These are also set in VS Code's terminal, so a JupyterLab
+  started there would pass them on to its kernels; a kernel that a Jupyter server started
+  carries `JPY_PARENT_PID` (jupyter_client sets it, VS Code's own launcher does not), and
+  with it the environment alone does not say VS Code.
+
+tqdm, transformers and plotly look at `VSCODE_PID` only, which a remote VS Code Server
+does not set.
+
+Where the widget cannot be made at all (anywidget or ipywidgets missing in the kernel's
+environment) the magic shows `static_output`: the PNG, the summary and a one-line hint.
 """
 
 from __future__ import annotations
 
+import base64
 import os
 import sys
 from dataclasses import dataclass
+from typing import Any
 
+from ..views.png import render_png
 from .serialization import BASE64, BUFFERS
+from .summary import page_summary
 
 JUPYTER, VSCODE, COLAB = "jupyter", "vscode", "colab"
+VSCODE_NAMESPACE_MARK = "__vsc_ipynb_file__"
+VSCODE_ENVIRONMENT = ("VSCODE_PID", "VSCODE_CWD", "VSCODE_IPC_HOOK_CLI", "VSCODE_AGENT_FOLDER")
+JUPYTER_SERVER_KERNEL = "JPY_PARENT_PID"
+
+
+def _kernel_namespace() -> dict[str, Any]:
+    """Give the running IPython's user namespace, or {} (IPython is not imported here)."""
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    return getattr(shell, "user_ns", None) or {}
+
+
+def _vscode_environment() -> bool:
+    environment = os.environ
+    marked = any(name in environment for name in VSCODE_ENVIRONMENT)
+    marked = marked or environment.get("TERM_PROGRAM") == "vscode"
+    return marked and JUPYTER_SERVER_KERNEL not in environment
 
 
 def detect_frontend() -> str:
     """Give "colab", "vscode" or "jupyter" (anything else) for the running kernel."""
     if "google.colab" in sys.modules:
         return COLAB
-    if "VSCODE_PID" in os.environ:
+    if VSCODE_NAMESPACE_MARK in _kernel_namespace() or _vscode_environment():
         return VSCODE
     return JUPYTER
 
@@ -63,3 +99,51 @@ class DisplayOptions:
 
 
 options = DisplayOptions()
+
+
+class StaticPage:
+    """A page shown without the widget: its PNG at the last tick and its summary.
+
+    Displayed where the widget cannot be made; `hint` says why and what to install."""
+
+    def __init__(self, page: Any, observer: str | None, hint: str) -> None:
+        recording = page.recording
+        if observer is None:
+            index = recording.observer_at()
+        elif observer.lower() == "page":
+            index = None
+        elif observer.lower() in page.turtles:
+            index = page.turtles[observer.lower()].index
+        else:
+            raise ValueError(f"there is no turtle named {observer} to look from")
+        name = None if index is None else recording.turtle_names[index]
+        self.png = render_png(recording, None, index)
+        self.summary = page_summary(page, name)
+        self.hint = hint
+
+    def _repr_mimebundle_(self, **_kwargs: Any) -> dict[str, str]:
+        return {
+            "image/png": base64.b64encode(self.png).decode("ascii"),
+            "text/plain": f"{self.summary}\n({self.hint})",
+        }
+
+
+def widget_missing_hint(error: ImportError) -> str:
+    """Give the one line shown with the static picture when the widget cannot be imported."""
+    missing = getattr(error, "name", None) or "ipywidgets"
+    return (
+        f"mwturtle: no page widget here ({missing} is not installed), so this is the picture "
+        "of the last tick; `pip install mwturtle` brings anywidget and ipywidgets"
+    )
+
+
+def show_static(page: Any, observer: str | None, error: ImportError) -> None:
+    """Show a page without its widget: the hint on stderr (every front end shows it), then
+    the PNG (see `StaticPage`)."""
+    from IPython.display import display  # noqa: PLC0415 - only in a kernel
+
+    hint = widget_missing_hint(error)
+    static = StaticPage(page, observer, hint)  # a bad observer raises before anything shows
+    sys.stderr.write(hint + "\n")
+    sys.stderr.flush()
+    display(static)

@@ -26,6 +26,7 @@ from IPython.display import display
 
 from ..errors import LogoError
 from ..project import Project
+from .frontends import show_static
 
 DEFAULT_PROJECT = "default"
 
@@ -174,8 +175,14 @@ class LogoMagics(Magics):
         return ok
 
     def _show(self, workspace: _Workspace, arguments: argparse.Namespace) -> None:
-        from .widget import PageWidget  # noqa: PLC0415 - ipywidgets only when shown
-
+        try:
+            from .widget import PageWidget  # noqa: PLC0415 - ipywidgets only when shown
+        except ImportError as missing:  # no widget here: the PNG and a hint, not a traceback
+            try:
+                show_static(workspace.project.world.page, arguments.observer, missing)
+            except ValueError as error:
+                raise UsageError(f"%%logo: {error}") from None
+            return
         try:
             widget = PageWidget(workspace.project, observer=arguments.observer)
         except ValueError as error:
