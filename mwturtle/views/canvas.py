@@ -1,0 +1,95 @@
+"""A recording drawn onto the user's own `ipycanvas.Canvas` (the `ipycanvas` extra).
+
+    from mwturtle.views.canvas import draw
+    draw(project.page, canvas, tick=120, observer="gray")
+
+The picture is the PNG renderer's: the same `layout.picture` (scene, viewport, page colour),
+the same strokes and triangles, in the canvas's own pixels (its `width` and `height`); the
+browser's canvas anti-aliases, so nothing is supersampled. All of it goes in one message
+(`hold_canvas`): a background rectangle, one `stroke_line_segments` per colour and width,
+one `fill_styled_polygons` and one `stroke_styled_polygons` for the turtles.
+
+The page widget itself does not work this way (docs/decisions.md, "The player is an anywidget,
+not ipycanvas"): a kernel-driven canvas needs a frame of drawing commands per frame. This is
+for users who compose their own ipycanvas pictures or animations.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..recording import Recording
+from ..world.colors import ColorLike, rgb_hex
+from .layout import RGB, Picture, picture, trail_strokes, turtle_shapes
+from .png import ROUND_JOINS_FROM
+
+
+def _recording_of(source: Any) -> Recording:
+    if isinstance(source, Recording):
+        return source
+    recording = getattr(source, "recording", None)  # a Page
+    if isinstance(recording, Recording):
+        return recording
+    raise TypeError(f"draw wants a Recording or a page, not {type(source).__name__}")
+
+
+def _observer_index(recording: Recording, observer: int | str | None) -> int | None:
+    if isinstance(observer, str):
+        return None if observer.lower() == "page" else recording.index_of(observer)
+    return observer
+
+
+def canvas_picture(
+    source: Any,
+    width: int,
+    height: int,
+    tick: int | None = None,
+    observer: int | str | None = None,
+    *,
+    fit: bool = False,
+    background: ColorLike | RGB | None = None,
+) -> Picture:
+    """Give the picture `draw` draws: a recording (or a page's) at `tick` from `observer`
+    (a turtle number or name, "page" or None for the page)."""
+    recording = _recording_of(source)
+    index = _observer_index(recording, observer)
+    return picture(recording, tick, index, width, height, fit=fit, background=background)
+
+
+def draw(
+    source: Any,
+    canvas: Any,
+    tick: int | None = None,
+    observer: int | str | None = None,
+    *,
+    fit: bool = False,
+    background: ColorLike | RGB | None = None,
+) -> None:
+    """Draw a recording (or a page) at `tick` (default: the last) from `observer` (a turtle
+    number or name; None or "page": the page itself) onto an `ipycanvas.Canvas`, replacing
+    what it showed. `fit` and `background` are as for `render_png`."""
+    from ipycanvas import hold_canvas  # noqa: PLC0415 - the optional extra, only when drawing
+
+    size = int(canvas.width), int(canvas.height)
+    view = canvas_picture(source, *size, tick, observer, fit=fit, background=background)
+    width, height = view.viewport.width, view.viewport.height
+    with hold_canvas():
+        canvas.clear()
+        canvas.fill_style = rgb_hex(view.background)
+        canvas.fill_rect(0, 0, width, height)
+        for stroke in trail_strokes(view.scene.segments, view.viewport):
+            rounded = stroke.width >= ROUND_JOINS_FROM
+            canvas.line_cap = "round" if rounded else "butt"
+            canvas.line_join = "round" if rounded else "miter"
+            canvas.stroke_style = rgb_hex(stroke.rgb)
+            canvas.line_width = stroke.width
+            canvas.stroke_line_segments(stroke.polylines)
+        shapes = turtle_shapes(view.scene.turtles, view.viewport)
+        if shapes:
+            points = np.stack([shape.points for shape in shapes])
+            canvas.line_join = "miter"
+            canvas.line_width = 1
+            canvas.fill_styled_polygons(points, np.array([shape.fill for shape in shapes]))
+            canvas.stroke_styled_polygons(points, np.array([shape.outline for shape in shapes]))
