@@ -3,7 +3,7 @@
 A project logs every `run` (its source, the tick it started at, how far the clock went
 after it, how it ended), so it can be recomputed from the clock's zero: `set_initial` gives
 a turtle another initial velocity, mass or position and replays the log in a fresh world,
-every run at the tick it first ran at (DESIGN.md §5; docs/dynamics.md has the rules).
+every run at the tick it first ran at (docs/dynamics.md has the rules).
 """
 
 from __future__ import annotations

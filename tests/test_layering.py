@@ -1,4 +1,4 @@
-"""The pipeline's stages import only to their left (DESIGN.md §1): each stage imported alone
+"""The pipeline's stages import only to their left (docs/architecture.md): each stage imported alone
 loads no module of a later stage."""
 
 from __future__ import annotations

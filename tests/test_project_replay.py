@@ -1,4 +1,4 @@
-"""Recomputing a project from the clock's zero with other initial values (DESIGN.md §5).
+"""Recomputing a project from the clock's zero with other initial values (docs/dynamics.md).
 
 A recomputation must equal a fresh run of the same program with those initial values:
 the same turtles in the same places, the same trails, the same printed output afterwards.

@@ -1,5 +1,5 @@
 """The package's type hints hold: `python -m mypy mwturtle` (settings in pyproject.toml) runs
-under pytest, so the README's one test command covers it (STYLE.md item 12). mypy keeps its
+under pytest, so the README's one test command covers it. mypy keeps its
 cache in .mypy_cache, so a second run takes a fraction of a second."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Dynamics: mass, velocity and the `field` procedure (seed/EXAMPLES.md E7-E10), against
+"""Dynamics: mass, velocity and the `field` procedure (E7-E10 in examples/), against
 analytic results and independent plain-Python integrations.
 
 The live turtles are read (float64). The plain-Python integrations below do the paper's

@@ -1,4 +1,4 @@
-"""The paper's kinematics programs (seed/EXAMPLES.md E1-E6) against their analytic results.
+"""The paper's kinematics programs (E1-E6 in examples/) against their analytic results.
 
 The live turtles are read after each tick (float64), so tolerances are rounding-level:
 1e-9 px on a few hundred px after a few hundred composed rotations (each compose rounds
