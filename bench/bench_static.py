@@ -12,6 +12,7 @@ Each program runs once (untimed) for the ticks its docs give; each time is the b
 from __future__ import annotations
 
 import argparse
+import os
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -39,14 +40,16 @@ PNG_BAR_MS = 20.0
 GIF_BAR_S = 1.0
 
 
-def best_of(repeats: int, work: Callable[[], object]) -> float:
-    """Give the shortest of `repeats` timings of `work`, in seconds."""
-    times = []
+def best_of(repeats: int, work: Callable[[], object]) -> tuple[float, float]:
+    """Give the shortest of `repeats` timings of `work` in seconds: wall-clock time, and the
+    process's CPU time (which other programs on a busy machine disturb less)."""
+    walls, cpus = [], []
     for _ in range(repeats):
-        start = time.perf_counter()
+        wall, cpu = time.perf_counter(), time.process_time()
         work()
-        times.append(time.perf_counter() - start)
-    return min(times)
+        walls.append(time.perf_counter() - wall)
+        cpus.append(time.process_time() - cpu)
+    return min(walls), min(cpus)
 
 
 def recording_of(example: str, ticks: int) -> Recording:
@@ -62,31 +65,34 @@ def main() -> int:
     parser.add_argument("--repeats", type=int, default=5)
     repeats = parser.parse_args().repeats
     missed = False
-    print(f"{'program':18} {'segments':>8} {'PNG ms':>7}   (bar {PNG_BAR_MS:.0f} ms)")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print(f"{'program':18} {'segments':>8} {'PNG ms':>7} {'CPU ms':>7}   (bar {PNG_BAR_MS:.0f} ms)")
     recordings = {}
     for example, ticks in PROGRAMS:
         recording = recordings[example] = recording_of(example, ticks)
         observer = recording.observer_at()
-        seconds = best_of(repeats, lambda r=recording, o=observer: render_png(r, None, o))
-        missed |= seconds * 1000 > PNG_BAR_MS
+        wall, cpu = best_of(repeats, lambda r=recording, o=observer: render_png(r, None, o))
+        missed |= wall * 1000 > PNG_BAR_MS
         segments = len(recording.visible_segments())
-        print(f"{example:18} {segments:8} {seconds * 1000:7.1f}")
+        print(f"{example:18} {segments:8} {wall * 1000:7.1f} {cpu * 1000:7.1f}")
     print()
     print(f"{'60 frames, 640x480':18} {'GIF s':>7} {'WebP s':>7} {'APNG s':>7}   (GIF bar 1 s)")
+    print(f"{'':18} {'(wall; CPU in brackets)':>23}")
     for example in ANIMATED:
         recording = recordings[example]
         observer = recording.observer_at()
         row = []
         for kind in ("gif", "webp", "apng"):
-            seconds = best_of(
+            wall, cpu = best_of(
                 max(1, repeats // 2),
                 lambda r=recording, o=observer, k=kind: render_animation(
                     r, o, k, width=640, height=480, frames=60
                 ),
             )
-            row.append(seconds)
-        missed |= row[0] > GIF_BAR_S
-        print(f"{example:18} {row[0]:7.2f} {row[1]:7.2f} {row[2]:7.2f}")
+            row.append((wall, cpu))
+        missed |= row[0][0] > GIF_BAR_S
+        cells = " ".join(f"{wall:5.2f} ({cpu:4.2f})" for wall, cpu in row)
+        print(f"{example:18} {cells}")
     return 1 if missed else 0
 
 

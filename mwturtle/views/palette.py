@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 from PIL import Image
@@ -56,17 +57,26 @@ def _blends(one: RGB, other: RGB, levels: int) -> list[RGB]:
 def palette_colors(inks: Inks, backgrounds: Iterable[RGB]) -> list[RGB] | None:
     """Give the palette's colours (at most 256, backgrounds first), or None if they do not
     fit even at the fewest blend levels."""
-    grounds = list(dict.fromkeys(backgrounds))
-    pairs = [(ink, ground) for ink in sorted(inks.colors) for ground in grounds if ink != ground]
-    pairs += sorted(inks.edges)
+    colors = _palette_colors(
+        frozenset(inks.colors), frozenset(inks.edges), tuple(dict.fromkeys(backgrounds))
+    )
+    return None if colors is None else list(colors)
+
+
+@lru_cache(maxsize=64)  # a page's pictures keep their colours from one display to the next
+def _palette_colors(
+    inks: frozenset[RGB], edges: frozenset[tuple[RGB, RGB]], grounds: tuple[RGB, ...]
+) -> tuple[RGB, ...] | None:
+    pairs = [(ink, ground) for ink in sorted(inks) for ground in grounds if ink != ground]
+    pairs += sorted(edges)
     for levels in BLEND_LEVELS:
-        colors = dict.fromkeys([*grounds, *sorted(inks.colors)])
+        colors = dict.fromkeys([*grounds, *sorted(inks)])
         for one, other in pairs:
             colors.update(dict.fromkeys(_blends(one, other, levels)))
             if len(colors) > PALETTE_SIZE:
                 break
         else:
-            return list(colors)
+            return tuple(colors)
     return None
 
 
