@@ -101,27 +101,37 @@ def drawn_box(
     return left, top, right, bottom
 
 
-def draw_picture(view: Picture, supersample: int = SUPERSAMPLE) -> Image.Image:
-    """Give a prepared picture as an RGB image, supersampled `supersample` times.
+def draw_drawn_box(
+    view: Picture, supersample: int = SUPERSAMPLE
+) -> tuple[tuple[int, int], Image.Image] | None:
+    """Give the part of a prepared picture that holds what is drawn, as an RGB image and the
+    position of its top left corner, supersampled `supersample` times; None if nothing is
+    drawn (the picture is its background).
 
-    Only the box around what is drawn is supersampled (a picture in a corner of the page
-    costs that corner); the block average of `reduce` makes this the same image."""
+    Only that box is supersampled (a picture in a corner of the page costs that corner); the
+    block average of `reduce` makes it the same image as a supersampled whole."""
     width, height = view.viewport.width, view.viewport.height
     factor = supersample_factor(width, height, supersample)
     viewport = view.viewport.scaled(factor)
     strokes = trail_strokes(view.scene.segments, viewport)
     shapes = turtle_shapes(view.scene.turtles, viewport)
-    image = Image.new("RGB", (width, height), view.background)
     box = drawn_box(strokes, shapes, factor, width, height)
     if box is None:
-        return image
+        return None
     left, top, right, bottom = box
-    size = ((right - left) * factor, (bottom - top) * factor)
-    large = Image.new("RGB", size, view.background)
+    large = Image.new("RGB", ((right - left) * factor, (bottom - top) * factor), view.background)
     offset = (left * factor, top * factor)
     draw_strokes(large, strokes, viewport.pixel, offset)
     draw_shapes(large, shapes, viewport.pixel, offset)
-    image.paste(large.reduce(factor) if factor > 1 else large, (left, top))
+    return (left, top), large.reduce(factor) if factor > 1 else large
+
+
+def draw_picture(view: Picture, supersample: int = SUPERSAMPLE) -> Image.Image:
+    """Give a prepared picture as an RGB image, supersampled `supersample` times."""
+    image = Image.new("RGB", (view.viewport.width, view.viewport.height), view.background)
+    drawn = draw_drawn_box(view, supersample)
+    if drawn is not None:
+        image.paste(drawn[1], drawn[0])
     return image
 
 
@@ -154,13 +164,18 @@ def render_png(
 ) -> bytes:
     """Give the PNG bytes of the view at `tick` from `observer` (see `render_image`)."""
     view = picture(recording, tick, observer, width, height, fit=fit, background=background)
-    image = draw_picture(view)
     palette = palette_image(colors_of(view), [view.background])
     buffer = io.BytesIO()
     if palette is None:
-        image.save(buffer, "PNG")
-    else:
-        # zlib's run-length strategy: half the time of the default, the same size here.
-        image = image.quantize(palette=palette, dither=Image.Dither.NONE)
-        image.save(buffer, "PNG", compress_type=ZLIB_RLE)
+        draw_picture(view).save(buffer, "PNG")
+        return buffer.getvalue()
+    # Only the drawn box is mapped onto the palette; the rest is the background, entry 0.
+    image = Image.new("P", (width, height), 0)
+    image.putpalette(palette.getpalette() or [])
+    drawn = draw_drawn_box(view)
+    if drawn is not None:
+        corner, part = drawn
+        image.paste(part.quantize(palette=palette, dither=Image.Dither.NONE), corner)
+    # zlib's run-length strategy: half the time of the default, the same size here.
+    image.save(buffer, "PNG", compress_type=ZLIB_RLE)
     return buffer.getvalue()
