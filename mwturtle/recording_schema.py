@@ -157,7 +157,9 @@ def _padded(data: bytes) -> list[bytes]:
 
 def encode(chunk: Chunk) -> bytes:
     """Give the chunk as bytes, in the layout of docs/recording.md."""
-    names = json.dumps(chunk.names, ensure_ascii=False).encode("utf-8")
+    # A lone surrogate (possible in a Python string) has no UTF-8: it can only stand inside
+    # a JSON string here, where its backslash escape is the JSON escape of that code unit.
+    names = json.dumps(chunk.names, ensure_ascii=False).encode("utf-8", "backslashreplace")
     header = HEADER.pack(
         MAGIC,
         SCHEMA_VERSION,

@@ -23,6 +23,15 @@ from .serialization import chunk_base64
 GIF_FRAMES = 60  # at most, spread evenly over the recorded ticks
 GIF_FPS = 20
 PAGE_LABEL = "page"
+# What JSON may hold that a <script> element or a JavaScript parser reads otherwise: `</script`
+# or `<!--` would end or change the element, U+2028/U+2029 end a line in older JavaScript.
+SCRIPT_UNSAFE = {
+    "<": "\\u003c",
+    ">": "\\u003e",
+    "&": "\\u0026",
+    "\u2028": "\\u2028",
+    "\u2029": "\\u2029",
+}
 
 
 def gif_ticks(recording: Recording, frames: int = GIF_FRAMES) -> list[int]:
@@ -63,6 +72,13 @@ def render_gif(
     return buffer.getvalue()
 
 
+def script_json(value: Any) -> str:
+    """Give `value` as JSON that can stand inside a <script> element: every character that
+    HTML or JavaScript would read as markup or a line end is written as a \\u escape."""
+    text = json.dumps(value)
+    return text.translate(str.maketrans(SCRIPT_UNSAFE))
+
+
 def render_html(
     recording: Recording,
     observer: int | None = None,
@@ -91,7 +107,7 @@ def render_html(
         "revision": 0,
     }
     bundle = js_bundle("standalone.js")
-    if "</script" in bundle.lower():
+    if "</script" in bundle.lower() or "<!--" in bundle:
         raise ValueError("the player's code cannot be embedded in a <script> element")
     setup = {"traits": traits, "chunk": chunk_base64(recording), "page": page}
     return "\n".join(
@@ -106,7 +122,7 @@ def render_html(
             '<div id="mwturtle-player"></div>',
             '<script type="module">',
             bundle,
-            f"const setup = {json.dumps(setup)};",
+            f"const setup = {script_json(setup)};",
             'const holder = document.getElementById("mwturtle-player");',
             "window.mwturtleView = mountStandalone(holder, setup);",
             "</script>",

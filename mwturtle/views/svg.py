@@ -6,6 +6,7 @@ one `<polygon>` per visible turtle, titled with its name, in a `<g>` for turtles
 
 from __future__ import annotations
 
+import re
 from xml.sax.saxutils import escape
 
 import numpy as np
@@ -16,6 +17,15 @@ from ..world.colors import ColorLike, rgb_hex
 from .layout import RGB, picture, trail_strokes, turtle_shapes
 
 DECIMALS = 2  # a hundredth of a pixel is finer than any screen
+# The characters XML 1.0 cannot hold at all, not even as a reference (control characters,
+# lone surrogates, U+FFFE/U+FFFF): a name holding one is shown with U+FFFD in their place.
+NOT_XML = re.compile("[^\t\n\r\u0020-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+
+
+def xml_text(text: str) -> str:
+    """Give any text as XML character data (or a quoted attribute's value): markup
+    characters as entities, characters XML cannot hold as U+FFFD."""
+    return escape(NOT_XML.sub("\ufffd", text), {'"': "&quot;"})
 
 
 def _numbers(values: NDArray) -> list[str]:
@@ -67,7 +77,7 @@ def render_svg(
         points = " ".join(_points(shape.points))
         lines.append(
             f'<polygon points="{points}" fill="{rgb_hex(shape.fill)}" '
-            f'stroke="{rgb_hex(shape.outline)}"><title>{escape(names[shape.turtle])}</title>'
+            f'stroke="{rgb_hex(shape.outline)}"><title>{xml_text(names[shape.turtle])}</title>'
             "</polygon>"
         )
     lines.append("</g>")

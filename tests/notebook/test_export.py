@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import json
 import re
 from pathlib import Path
 
@@ -74,3 +75,29 @@ def test_save_and_the_command_line(tmp_path: Path, e1_recording, capsys) -> None
     assert Image.open(tmp_path / "e1.gif").size == (200, 150)
     html = (tmp_path / "e1.html").read_text()
     assert '"width": 200' in html and "<title>e1_circle</title>" in html
+
+
+def test_the_player_setup_is_inert_inside_its_script_element() -> None:
+    """Names that close the script, open a comment or end a JavaScript line stay in a string."""
+    project = Project()
+    hostile = ["</script><script>x()</script>", "<!--<script>", "a\u2028b\u2029c", "&lt;"]
+    for name in hostile:
+        project.run(f'newturtle "|{name}|')
+    document = render_html(project.page.recording)
+    script = document.split('<script type="module">', 1)[1]
+    setup = script[script.index("const setup = ") :]
+    body = setup[: setup.index("\n")]
+    assert not any(mark in body for mark in ("<", ">", "&", "\u2028", "\u2029"))
+    assert document.lower().count("</script") == 1
+    parsed = json.loads(body.removeprefix("const setup = ").removesuffix(";"))
+    assert parsed["traits"]["observer_labels"] == ["page", *hostile]
+
+
+def test_a_name_with_a_lone_surrogate_survives_the_wire() -> None:
+    from mwturtle.recording import Recording  # noqa: PLC0415
+
+    project = Project()
+    project.run('newturtle "|a\ud800b| pd fd 10')
+    recording = project.page.recording
+    assert Recording.from_bytes(recording.to_bytes()).turtle_names == ("a\ud800b",)
+    render_html(recording).encode("utf-8")

@@ -102,3 +102,20 @@ def test_a_clean_page_has_no_paths() -> None:
     recording.add_event(2, "clean")
     assert parse(render_svg(recording, 1)).findall(f"{SVG}g/{SVG}path")
     assert not parse(render_svg(recording, 2)).findall(f"{SVG}g/{SVG}path")
+
+
+def test_any_turtle_name_is_text_of_a_valid_document() -> None:
+    """Markup, control characters and lone surrogates in a name leave the SVG valid XML."""
+    names = ['</title><script>x()</script>', 'a"b&c', "tab\tbell\x07nul\x00", "lone\ud800"]
+    recording = Recording()
+    for name in names:
+        recording.add_turtle(name)
+    turtles = np.arange(len(names))
+    recording.add_frame(0, turtles, 10.0 * turtles, 0.0, 0.0, True, 1.0, 15.0)
+    document = render_svg(recording)
+    document.encode("utf-8")  # no lone surrogate left: it can be written to a file
+    titles = [title.text for title in parse(document).iter(f"{SVG}title")]
+    assert titles == [
+        '</title><script>x()</script>', 'a"b&c', "tab\tbell\ufffdnul\ufffd", "lone\ufffd"
+    ]
+    assert not list(parse(document).iter(f"{SVG}script"))
