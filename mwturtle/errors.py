@@ -31,6 +31,8 @@ MESSAGES: dict[str, str] = {
     "bad_to": "to doesn't like {value} as input",
     "is_primitive": "{name} is a primitive",
     "stopped": "Stopped!",
+    "out_of_reach": "{name} would take {turtle} out of reach at tick {tick}: to {position},"
+    " more than {reach} from the centre",
     "custom": "{text}",
 }
 

@@ -16,7 +16,7 @@ from .errors import LogoError
 from .recording import Recording
 from .runtime.interpreter import Interpreter
 from .world.dynamics import InitialValues, state_of
-from .world.page import Page
+from .world.page import REACH, Page
 from .world.vocabulary import world_primitives
 from .world.world import World
 
@@ -241,6 +241,10 @@ def _pair(what: str, value: tuple[float, float] | None) -> tuple[float, float] |
         raise LogoError("custom", text=f"an initial {what} is two numbers, not {value!r}") from None
     if not (math.isfinite(x) and math.isfinite(y)):
         raise LogoError("custom", text=f"an initial {what} must be finite, not {value!r}")
+    if what == "position" and not (abs(x) <= REACH and abs(y) <= REACH):
+        raise LogoError(
+            "custom", text=f"an initial position must be within {REACH:g} of the centre"
+        )
     return (x, y)
 
 

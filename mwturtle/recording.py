@@ -16,8 +16,6 @@ either, the oldest ticks are forgotten as a whole and the `horizon` moves forwar
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 
@@ -45,6 +43,14 @@ __all__ = ["SCHEMA_VERSION", "Events", "Frame", "Recording", "Segments"]
 DEFAULT_MAX_SEGMENTS = 2**21  # 2 097 152 segments, 36 bytes each: about 75 MB
 DEFAULT_MAX_FRAME_ROWS = 2**21  # turtle-ticks, 25 bytes each: about 52 MB
 LARGEST_TICK = 2**31 - 1  # ticks are int32 on the wire
+
+
+def _check_fits(what: str, columns: list[ArrayLike]) -> None:
+    """Raise ValueError unless every value is finite as the float32 the columns store."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        values = np.asarray(np.stack([np.asarray(c, np.float64) for c in columns]), np.float32)
+    if not np.all(np.isfinite(values)):
+        raise ValueError(f"{what} with values that are not finite float32 numbers")
 
 
 class Recording:
@@ -204,8 +210,7 @@ class Recording:
         tick = self._checked_tick(tick)
         if not 0 <= turtle < len(self._names):
             raise ValueError(f"unknown turtle index {turtle}")
-        if not all(map(math.isfinite, (x0, y0, x1, y1, color, width))):
-            raise ValueError(f"segment with a non-finite value: {(x0, y0, x1, y1, color, width)}")
+        _check_fits("a segment", [[x0, y0, x1, y1, color, width]])
         if start_tick is None:
             start_tick = int(self._default_start_tick(tick, turtle, x0, y0))
         self._last_tick = tick
@@ -236,8 +241,7 @@ class Recording:
         count = len(columns["x0"])
         turtles = columns["turtle"].astype(np.int64)
         self._checked_turtles(turtles)
-        if not np.all(np.isfinite(np.stack(arrays[1:]).astype(np.float64))):
-            raise ValueError("segments with non-finite values")
+        _check_fits("segments", list(arrays[1:]))
         if start_tick is None:
             start_tick = self._default_start_tick(tick, turtles, columns["x0"], columns["y0"])
         self._last_tick = tick
@@ -293,7 +297,9 @@ class Recording:
                 raise ValueError("add_frame needs inputs of one length")
             return array
 
-        headings = np.mod(column(heading, np.float64), 360.0).astype(np.float32)
+        floats = [column(values, np.float64) for values in (x, y, heading, size, color)]
+        _check_fits("a frame", floats)
+        headings = np.mod(floats[2], 360.0).astype(np.float32)
         row = {
             "turtle": turtles,
             "x": column(x, np.float32),
@@ -307,9 +313,6 @@ class Recording:
         self._checked_turtles(row["turtle"])
         if len(set(turtles.tolist())) != count:
             raise ValueError("a turtle appears twice in one frame")
-        floats = np.stack([row[name] for name in ("x", "y", "heading", "size", "color")])
-        if not np.all(np.isfinite(floats)):
-            raise ValueError("frame with non-finite values")
         self._last_tick = tick
         if self._same_as_latest_frame(row):
             return False
@@ -336,25 +339,29 @@ class Recording:
             self._segments.length + segment_count <= self.max_segments
             and self._rows.length + row_count <= self.max_frame_rows
         )
-        if not room:
-            self._add_ticks_one_by_one(segment_columns, frame_columns)
-            return
         ticks = [column["tick"] for column in (segment_columns, frame_columns) if len(column)]
         if not ticks:
             return
+        # Everything is checked before anything is written: a bad batch changes nothing.
         last = max(int(column.max()) for column in ticks)
         first = min(int(column.min()) for column in ticks)
         self._checked_tick(first)
         self._checked_tick(last)
         if segment_count:
-            values = np.stack([segment_columns[name] for name in ("x0", "y0", "x1", "y1")])
-            if not np.all(np.isfinite(values)):
-                raise ValueError("segments with non-finite values")
             self._checked_turtles(segment_columns["turtle"])
+            names = ("x0", "y0", "x1", "y1", "color", "width")
+            _check_fits("segments", [segment_columns[name] for name in names])
+        if row_count:
+            self._checked_turtles(frame_columns["turtle"])
+            names = ("x", "y", "heading", "size", "color")
+            _check_fits("frames", [frame_columns[name] for name in names])
+        if not room:
+            self._add_ticks_one_by_one(segment_columns, frame_columns)
+            return
+        if segment_count:
             self._segments.extend(segment_count, segment_columns)
         if row_count:
             frame_ticks = frame_columns["tick"]
-            self._checked_turtles(frame_columns["turtle"])
             boundaries = np.flatnonzero(np.diff(frame_ticks)) + 1
             starts = np.concatenate(([0], boundaries))
             base = self._dropped_rows + self._rows.length

@@ -41,6 +41,8 @@ INTEGRATORS = ("euler", "verlet", "rk4")
 MAX_SUBSTEPS = 1000
 FIELD = "field"
 ZERO = (0.0, 0.0)
+# What a move of the dynamics step is "by", in the error of a turtle sent out of reach.
+BY_VELOCITY, BY_FIELD = "its velocity", "the field"
 Vector = tuple[float, float]
 
 
@@ -104,6 +106,7 @@ class Dynamics:
                 turtle.mass = values.mass
             if values.position is not None:
                 turtle.pose = turtle.pose.moved_to(*values.position)
+                page.check_position(turtle, "the initial position")
         if self.initial_values:
             page.touch()
             page.record()
@@ -118,7 +121,7 @@ class Dynamics:
                 if turtle.velocity != ZERO:
                     vx, vy = turtle.velocity
                     pose = turtle.pose
-                    page.move(turtle, pose.moved_to(pose.x + vx, pose.y + vy))
+                    page.move(turtle, pose.moved_to(pose.x + vx, pose.y + vy), by=BY_VELOCITY)
             return
         # Fixed turtles that move are bodies too (with no acceleration), so that trial
         # states (Verlet, RK4) and sub-steps move them along with the others.
@@ -187,8 +190,8 @@ State = tuple[Vector, Vector]  # position on the turtle's plane, velocity
 
 def _advance(page: Page, bodies: list[Turtle], results: list[State]) -> None:
     for turtle, ((x, y), velocity) in zip(bodies, results, strict=True):
+        page.move(turtle, turtle.pose.moved_to(x, y), by=BY_FIELD)
         turtle.velocity = velocity
-        page.move(turtle, turtle.pose.moved_to(x, y))
 
 
 def _evaluate_at(bodies: list[Turtle], trial: list[State], evaluate: Any) -> list[Vector]:
@@ -210,9 +213,9 @@ def _euler(page: Page, bodies: list[Turtle], evaluate: Any, h: float, steps: int
         for turtle, (ax, ay) in zip(bodies, evaluate(), strict=True):
             vx, vy = turtle.velocity
             vx, vy = vx + ax * h, vy + ay * h
-            turtle.velocity = (vx, vy)
             pose = turtle.pose
-            page.move(turtle, pose.moved_to(pose.x + vx * h, pose.y + vy * h))
+            page.move(turtle, pose.moved_to(pose.x + vx * h, pose.y + vy * h), by=BY_FIELD)
+            turtle.velocity = (vx, vy)
 
 
 def _verlet(page: Page, bodies: list[Turtle], evaluate: Any, h: float, steps: int) -> None:

@@ -18,10 +18,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import LogoError
+from ..language.values import show_form
 from ..runtime.scheduler import Scheduler
 from .colors import color_number
 from .dynamics import Dynamics
-from .frames import Pose
+from .frames import IDENTITY, Pose
 from .turtle import PEN_ERASE, Turtle
 
 # Rows held before they are written out to the recording in one go.
@@ -30,6 +31,10 @@ FLUSH_ROWS = 50_000
 # A carried pen's arc is drawn as chords of this many degrees at most: at 300 px from the
 # centre of the turn a chord then strays less than 0.05 px from the true arc.
 ARC_STEP_DEGREES = 2.0
+# How far from the page's centre a turtle may go, in page units either way: the recording
+# keeps positions as float32 (at most about 3.4e38), and a move past this (or to infinity, or
+# to NaN) is refused with a Logo error rather than recorded as something no view can draw.
+REACH = 1e38
 PAGE_MODES = ("window", "wrap", "fence")
 DEFAULT_WIDTH, DEFAULT_HEIGHT = 640, 480
 WHITE = 9.0
@@ -124,12 +129,25 @@ class Page:
 
     # --- motion and pens -----------------------------------------------------------------
 
-    def move(self, turtle: Turtle, new_pose: Pose, turn: float = 0.0) -> None:
+    def move(self, turtle: Turtle, new_pose: Pose, turn: float = 0.0, by: str = "a move") -> None:
         """Moves a turtle on its plane to `new_pose`, turning by `turn` degrees on the way
-        (the turn decides how its passengers sweep), and draws every pen that moves."""
+        (the turn decides how its passengers sweep), and draws every pen that moves.
+
+        A move that would take it or a turtle it carries out of `REACH` is refused with a
+        Logo error naming `by` (the primitive, or the dynamics): nothing moves."""
         if self.mode == "fence" and turtle.carrier is None:
             self._check_fence(turtle, new_pose)
         carried = turtle.carried()
+        if (
+            carried
+            or turtle.carrier is not None
+            or turtle.placement is not IDENTITY
+            or not (-REACH <= new_pose.x <= REACH and -REACH <= new_pose.y <= REACH)
+        ):
+            self._check_reach(turtle, new_pose, carried, by)
+        if abs(turn) > 360.0:
+            # Sweeping more than a full turn draws the same circle again: one turn and the rest.
+            turn = math.copysign(360.0 + abs(turn) % 360.0, turn)
         pens = [t for t in (turtle, *carried) if t.pen_down]
         if not pens:
             turtle.pose = new_pose
@@ -211,6 +229,37 @@ class Page:
                 )
             )
         return pieces
+
+    def _check_reach(
+        self, turtle: Turtle, new_pose: Pose, carried: list[Turtle], by: str
+    ) -> None:
+        """Raises the error of a move that would take a turtle out of `REACH`."""
+        old_pose = turtle.pose
+        turtle.pose = new_pose
+        try:
+            for moved in (turtle, *carried):
+                x, y = moved.page_pose().position
+                if not (-REACH <= x <= REACH and -REACH <= y <= REACH):
+                    raise self._out_of_reach(by, moved, (x, y))
+        finally:
+            turtle.pose = old_pose
+
+    def check_position(self, turtle: Turtle, by: str) -> None:
+        """Raises the Logo error of a turtle put out of `REACH` (by `by`) other than by a
+        move: an initial position given from Python."""
+        x, y = turtle.page_pose().position
+        if not (-REACH <= x <= REACH and -REACH <= y <= REACH):
+            raise self._out_of_reach(by, turtle, (x, y))
+
+    def _out_of_reach(self, by: str, turtle: Turtle, position: tuple[float, float]) -> LogoError:
+        return LogoError(
+            "out_of_reach",
+            name=by,
+            turtle=turtle.name,
+            tick=self.tick,
+            position=show_form(position),
+            reach=f"{REACH:g}",
+        )
 
     def _on_page(self, position: tuple[float, float]) -> bool:
         x, y = position
@@ -306,9 +355,10 @@ class Page:
         frame_names = ("tick", "turtle", "x", "y", "heading", "visible", "size", "color")
         segments = _columns(segment_names, self._segments)
         frames = _columns(frame_names, self._frames)
+        # Forgotten only once written: a batch the recording refuses is still here.
+        self._recording.add_ticks(segments, frames)
         self._segments.clear()
         self._frames.clear()
-        self._recording.add_ticks(segments, frames)
 
 
 def _columns(names: tuple[str, ...], rows: list[tuple]) -> dict[str, np.ndarray]:

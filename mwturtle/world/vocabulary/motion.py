@@ -11,22 +11,22 @@ from ..turtle import Turtle
 from . import current_turtle, finite_input, name_input, number_out, point_input, world_primitive
 
 
-def _go(runtime: Any, turtle: Turtle, pose: Pose, turn: float = 0.0) -> None:
-    runtime.world.page.move(turtle, pose, turn)
+def _go(runtime: Any, by: str, turtle: Turtle, pose: Pose, turn: float = 0.0) -> None:
+    runtime.world.page.move(turtle, pose, turn, by=by)
 
 
 @world_primitive("forward", "fd", arity=(1, 1, 1), outputs=False)
 def forward(runtime: Any, distance: Value) -> None:
     """forward n (fd): move n steps ahead."""
     turtle = current_turtle(runtime)
-    _go(runtime, turtle, turtle.pose.forward(finite_input("forward", distance)))
+    _go(runtime, "forward", turtle, turtle.pose.forward(finite_input("forward", distance)))
 
 
 @world_primitive("back", "bk", arity=(1, 1, 1), outputs=False)
 def back(runtime: Any, distance: Value) -> None:
     """back n (bk): move n steps back."""
     turtle = current_turtle(runtime)
-    _go(runtime, turtle, turtle.pose.forward(-finite_input("back", distance)))
+    _go(runtime, "back", turtle, turtle.pose.forward(-finite_input("back", distance)))
 
 
 @world_primitive("right", "rt", arity=(1, 1, 1), outputs=False)
@@ -34,7 +34,7 @@ def right(runtime: Any, degrees: Value) -> None:
     """right n (rt): turn n degrees clockwise; turtles stuck to this one swing round it."""
     turtle = current_turtle(runtime)
     angle = finite_input("right", degrees)
-    _go(runtime, turtle, turtle.pose.turned(angle), angle)
+    _go(runtime, "right", turtle, turtle.pose.turned(angle), angle)
 
 
 @world_primitive("left", "lt", arity=(1, 1, 1), outputs=False)
@@ -42,18 +42,18 @@ def left(runtime: Any, degrees: Value) -> None:
     """left n (lt): turn n degrees counterclockwise."""
     turtle = current_turtle(runtime)
     angle = -finite_input("left", degrees)
-    _go(runtime, turtle, turtle.pose.turned(angle), angle)
+    _go(runtime, "left", turtle, turtle.pose.turned(angle), angle)
 
 
-def _turn_to(runtime: Any, turtle: Turtle, heading: float) -> None:
+def _turn_to(runtime: Any, by: str, turtle: Turtle, heading: float) -> None:
     turn = (heading - turtle.pose.heading + 180.0) % 360.0 - 180.0
-    _go(runtime, turtle, Pose(turtle.pose.x, turtle.pose.y, heading), turn)
+    _go(runtime, by, turtle, Pose(turtle.pose.x, turtle.pose.y, heading), turn)
 
 
 @world_primitive("setheading", "seth", arity=(1, 1, 1), outputs=False)
 def setheading(runtime: Any, heading: Value) -> None:
     """setheading n (seth): face heading n (0 north, 90 east) on the turtle's plane."""
-    _turn_to(runtime, current_turtle(runtime), finite_input("setheading", heading))
+    _turn_to(runtime, "setheading", current_turtle(runtime), finite_input("setheading", heading))
 
 
 @world_primitive("home", arity=(0, 0, 0), outputs=False)
@@ -61,35 +61,36 @@ def home(runtime: Any) -> None:
     """home: go to [0 0] facing north."""
     turtle = current_turtle(runtime)
     turn = (-turtle.pose.heading + 180.0) % 360.0 - 180.0
-    _go(runtime, turtle, Pose(0.0, 0.0, 0.0), turn)
+    _go(runtime, "home", turtle, Pose(0.0, 0.0, 0.0), turn)
 
 
 @world_primitive("setpos", arity=(1, 1, 1), outputs=False)
 def setpos(runtime: Any, position: Value) -> None:
     """setpos [x y]: go to that point of the turtle's plane."""
     turtle = current_turtle(runtime)
-    _go(runtime, turtle, turtle.pose.moved_to(*point_input("setpos", position)))
+    _go(runtime, "setpos", turtle, turtle.pose.moved_to(*point_input("setpos", position)))
 
 
 @world_primitive("setxy", arity=(2, 2, 2), outputs=False)
 def setxy(runtime: Any, x: Value, y: Value) -> None:
     """setxy x y: go to the point (x, y)."""
     turtle = current_turtle(runtime)
-    _go(runtime, turtle, turtle.pose.moved_to(finite_input("setxy", x), finite_input("setxy", y)))
+    target = turtle.pose.moved_to(finite_input("setxy", x), finite_input("setxy", y))
+    _go(runtime, "setxy", turtle, target)
 
 
 @world_primitive("setx", arity=(1, 1, 1), outputs=False)
 def setx(runtime: Any, x: Value) -> None:
     """setx x: go sideways to x."""
     turtle = current_turtle(runtime)
-    _go(runtime, turtle, turtle.pose.moved_to(finite_input("setx", x), turtle.pose.y))
+    _go(runtime, "setx", turtle, turtle.pose.moved_to(finite_input("setx", x), turtle.pose.y))
 
 
 @world_primitive("sety", arity=(1, 1, 1), outputs=False)
 def sety(runtime: Any, y: Value) -> None:
     """sety y: go up or down to y."""
     turtle = current_turtle(runtime)
-    _go(runtime, turtle, turtle.pose.moved_to(turtle.pose.x, finite_input("sety", y)))
+    _go(runtime, "sety", turtle, turtle.pose.moved_to(turtle.pose.x, finite_input("sety", y)))
 
 
 @world_primitive("pos", arity=(0, 0, 0))
@@ -146,7 +147,7 @@ def towards(runtime: Any, target: Value) -> None:
     me = current_turtle(runtime)
     x, y = _target_on_my_plane(runtime, "towards", target)
     if (x, y) != me.pose.position:
-        _turn_to(runtime, me, heading_of(x - me.pose.x, y - me.pose.y))
+        _turn_to(runtime, "towards", me, heading_of(x - me.pose.x, y - me.pose.y))
 
 
 @world_primitive("distance", arity=(1, 1, 1))

@@ -10,6 +10,10 @@ from ..colors import color_number
 from ..turtle import PEN_DOWN, PEN_ERASE, PEN_UP
 from . import current_turtle, finite_input, number_out, world_primitive
 
+# A turtle of size 1000 is 16 000 page units tall, bigger than any page: enough for any
+# drawing, and far inside what the recording's float32 sizes hold.
+LARGEST_SIZE = 1000
+
 
 def set_pen(runtime: Any, state: str) -> None:
     current_turtle(runtime).pen = state
@@ -100,9 +104,9 @@ def shown_p(runtime: Any) -> str:
 
 @world_primitive("setsize", arity=(1, 1, 1), outputs=False)
 def setsize(runtime: Any, size: Value) -> None:
-    """setsize n: the turtle's size (1 is the standard size)."""
+    """setsize n: the turtle's size (1 is the standard size, at most 1000)."""
     value = finite_input("setsize", size)
-    if value <= 0:
+    if not 0 < value <= LARGEST_SIZE:
         raise doesnt_like("setsize", size)
     current_turtle(runtime).size = value
     runtime.world.page.touch()
