@@ -10,8 +10,9 @@ Three append-only tables (numpy columns, see `docs/recording.md` for the schema)
 * **events**: new turtle, removed turtle, clean, observer change; each remembers how many
   segments were drawn before it, so a clean erases exactly what came before it in its tick.
 
-Ticks never go backwards. Memory is bounded by `max_segments` and `max_frame_rows`: past
-either, the oldest ticks are forgotten as a whole and the `horizon` moves forward.
+Ticks never go backwards. Memory is bounded by `max_segments`, `max_frame_rows` and
+`max_events`: past any, the oldest ticks are forgotten as a whole and the `horizon` moves
+forward.
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ __all__ = ["SCHEMA_VERSION", "Events", "Frame", "Recording", "Segments"]
 
 DEFAULT_MAX_SEGMENTS = 2**21  # 2 097 152 segments, 36 bytes each: about 75 MB
 DEFAULT_MAX_FRAME_ROWS = 2**21  # turtle-ticks, 25 bytes each: about 52 MB
+DEFAULT_MAX_EVENTS = 2**18  # 262 144 events, 28 bytes each: about 7 MB
 LARGEST_TICK = 2**31 - 1  # ticks are int32 on the wire
 
 
@@ -63,13 +65,15 @@ class Recording:
         page_height: float = 480.0,
         max_segments: int = DEFAULT_MAX_SEGMENTS,
         max_frame_rows: int = DEFAULT_MAX_FRAME_ROWS,
+        max_events: int = DEFAULT_MAX_EVENTS,
     ) -> None:
-        if max_segments < 4 or max_frame_rows < 4:
-            raise ValueError("max_segments and max_frame_rows must be at least 4")
+        if min(max_segments, max_frame_rows, max_events) < 4:
+            raise ValueError("max_segments, max_frame_rows and max_events must be at least 4")
         self.page_width = float(page_width)
         self.page_height = float(page_height)
         self.max_segments = max_segments
         self.max_frame_rows = max_frame_rows
+        self.max_events = max_events
         self._names: list[str] = []
         self._segments = Columns(SEGMENT_COLUMNS)
         self._frames = Columns(FRAME_COLUMNS)
@@ -79,6 +83,7 @@ class Recording:
         self._horizon = 0
         self._dropped_segments = 0
         self._dropped_rows = 0
+        self._dropped_events = 0
         # Each turtle's position in the latest frame (NaN when absent): where a move that
         # starts this tick starts from.
         self._latest_x = np.empty(0, np.float32)
@@ -117,6 +122,11 @@ class Recording:
     def dropped_segments(self) -> int:
         """Give how many trail segments the memory bound has forgotten so far."""
         return self._dropped_segments
+
+    @property
+    def dropped_events(self) -> int:
+        """Give how many events the memory bound has forgotten so far."""
+        return self._dropped_events
 
     @property
     def frame_count(self) -> int:
@@ -179,16 +189,19 @@ class Recording:
         if kind == "observer" and value not in range(-1, len(self._names)):
             raise ValueError(f"the observer must be a turtle index or -1, not {value!r}")
         self._last_tick = tick
-        mark = self._dropped_segments + self._segments.length
-        self._events.append(
-            {
-                "tick": tick,
-                "kind": EVENT_KINDS[kind],
-                "turtle": turtle,
-                "mark": mark,
-                "value": value,
-            }
-        )
+        event = {
+            "tick": tick,
+            "kind": EVENT_KINDS[kind],
+            "turtle": turtle,
+            "mark": self._dropped_segments + self._segments.length,
+            "value": value,
+        }
+        if self._events.length and all(
+            self._events.value(name, -1) == event[name] for name in EVENT_COLUMNS
+        ):
+            return  # the same as the latest event (`repeat 50 [clean]`): it says nothing new
+        self._make_room_for_events(tick)
+        self._events.append(event)
 
     def add_segment(  # noqa: PLR0917 - the columns of a segment, in schema order
         self,
@@ -470,6 +483,41 @@ class Recording:
         # Frames up to that one go: the next one (or the new one) becomes the oldest.
         self._forget_before(self._frame_tick(frame + 1) if frame + 1 < len(starts) else tick)
 
+    def _make_room_for_events(self, tick: int) -> None:
+        """Forget the oldest ticks so one more event of `tick` fits the bound; a tick with
+        more events than the bound by itself keeps its newest (its older cleans are
+        superseded by the later ones anyway)."""
+        held = self._events.length
+        if held < self.max_events:
+            return
+        # Down to 3/4 of the bound, with room for the two events in force that stay.
+        excess = held + 3 - (self.max_events * 3) // 4
+        if excess <= held:
+            horizon = int(self._events.value("tick", excess - 1)) + 1
+            if horizon <= tick:
+                self._forget_before(horizon)
+                return
+        self._forget_before(tick)
+        held = self._events.length
+        self._forget_events(min(held, held + 3 - (self.max_events * 3) // 4))
+
+    def _forget_events(self, stop: int) -> None:
+        """Forget the events [0, stop), except the last observer and background events among
+        them: they are still in force after."""
+        if stop <= 0:
+            return
+        kinds = self._events.column("kind", 0, stop)
+        kept = [
+            int(found[-1])
+            for kind in ("observer", "background")
+            if len(found := np.flatnonzero(kinds == EVENT_KINDS[kind]))
+        ]
+        rows = np.concatenate((sorted(kept), np.arange(stop, self._events.length))).astype(int)
+        columns = {name: self._events.column(name)[rows] for name in EVENT_COLUMNS}
+        self._events = Columns(EVENT_COLUMNS)
+        self._events.extend(len(rows), columns)
+        self._dropped_events += stop - len(kept)
+
     def _forget_before(self, horizon: int) -> None:
         """Forget the segments and frames of ticks before `horizon`, keeping the frame in
         force at the horizon."""
@@ -484,6 +532,8 @@ class Recording:
             self._frames.drop_front(in_force)
             self._rows.drop_front(rows_gone)
             self._dropped_rows += rows_gone
+        # Events before the horizon go too, but the observer and background in force there.
+        self._forget_events(int(np.searchsorted(self._events.column("tick"), horizon, "left")))
         self._horizon = horizon
 
     # --- queries ----------------------------------------------------------------------
@@ -651,6 +701,7 @@ class Recording:
         chunk = decode(data)
         options.setdefault("max_segments", max(DEFAULT_MAX_SEGMENTS, chunk.count("segments")))
         options.setdefault("max_frame_rows", max(DEFAULT_MAX_FRAME_ROWS, chunk.count("rows")))
+        options.setdefault("max_events", max(DEFAULT_MAX_EVENTS, chunk.count("events")))
         recording = cls(page_width=chunk.page_width, page_height=chunk.page_height, **options)
         for name in chunk.names:
             recording._add_name(name)

@@ -436,3 +436,49 @@ def test_the_default_bound_holds_about_two_million_segments() -> None:
     assert recording.segment_count + recording.dropped_segments == 2_400_000
     assert recording.visible_segments().tick[-1] == 8
     assert recording.nbytes < 100 * 2**20
+
+
+# --- the events' bound -------------------------------------------------------------------
+
+
+def test_a_repeated_event_is_stored_once() -> None:
+    recording = Recording()
+    recording.add_turtle("t")
+    for _ in range(50):
+        recording.add_event(1, "clean")
+    recording.add_segment(1, 0, 0, 0, 5, 5, 15, 1)
+    recording.add_event(1, "clean")
+    assert recording.events().kind.tolist() == [EVENT_KINDS["new"]] + [EVENT_KINDS["clean"]] * 2
+    assert len(recording.visible_segments(1)) == 0
+
+
+def test_events_stay_within_their_bound_and_keep_what_is_in_force() -> None:
+    recording = Recording(max_events=16)
+    recording.add_turtle("t")
+    recording.add_event(0, "observer", value=0)
+    recording.add_event(0, "background", value=15)
+    for tick in range(1, 300):
+        recording.add_segment(tick, 0, 0, 0, 1, tick, 15, 1)
+        if tick % 3:
+            recording.add_event(tick, "clean")
+        assert len(recording.events()) <= 16
+    assert recording.horizon > 250
+    assert recording.dropped_events > 180  # of the 200 cleans
+    assert (recording.observer_at(), recording.background_at()) == (0, 15.0)
+    # The last clean was at tick 298: only tick 299's segment shows.
+    assert recording.visible_segments().tick.tolist() == [299]
+    copy = Recording.from_bytes(recording.to_bytes())
+    assert (copy.observer_at(), copy.background_at()) == (0, 15.0)
+
+
+def test_one_tick_of_many_events_keeps_its_newest() -> None:
+    recording = Recording(max_events=16)
+    recording.add_turtle("t")
+    recording.add_event(0, "background", value=25)
+    for index in range(100):
+        recording.add_segment(5, 0, 0, 0, 1, index, 15, 1)
+        recording.add_event(5, "clean")
+        assert len(recording.events()) <= 16
+    recording.add_segment(5, 0, 0, 0, 2, 2, 15, 1)
+    assert len(recording.visible_segments()) == 1
+    assert recording.background_at() == 25.0
