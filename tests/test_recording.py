@@ -457,7 +457,7 @@ def test_events_stay_within_their_bound_and_keep_what_is_in_force() -> None:
     recording.add_turtle("t")
     recording.add_event(0, "observer", value=0)
     recording.add_event(0, "background", value=15)
-    for tick in range(1, 300):
+    for tick in range(1, 301):
         recording.add_segment(tick, 0, 0, 0, 1, tick, 15, 1)
         if tick % 3:
             recording.add_event(tick, "clean")
@@ -465,8 +465,8 @@ def test_events_stay_within_their_bound_and_keep_what_is_in_force() -> None:
     assert recording.horizon > 250
     assert recording.dropped_events > 180  # of the 200 cleans
     assert (recording.observer_at(), recording.background_at()) == (0, 15.0)
-    # The last clean was at tick 298: only tick 299's segment shows.
-    assert recording.visible_segments().tick.tolist() == [299]
+    # The last clean was at tick 299: only tick 300's segment shows.
+    assert recording.visible_segments().tick.tolist() == [300]
     copy = Recording.from_bytes(recording.to_bytes())
     assert (copy.observer_at(), copy.background_at()) == (0, 15.0)
 
