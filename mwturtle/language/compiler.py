@@ -287,7 +287,9 @@ class Compiler:
     def constant(self, literal: n.Literal) -> str:
         value = literal.value
         if type(value) is tuple:
-            if literal.list_source is not None:
+            # Only lists written in the source: the tokens of one built at run time are
+            # read again from its value anyway, and a new one each tick must not pile up.
+            if literal.list_source is not None and literal.list_source.line:
                 self.namespace["_list_sources"].setdefault(value, literal.list_source.items)
             return ascii(value)
         if type(value) is float:

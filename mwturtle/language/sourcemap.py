@@ -8,7 +8,8 @@ leads back through those spans to the Logo line and column, and to the procedure
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable, Sequence
+import weakref
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from types import CodeType, TracebackType
 
@@ -51,8 +52,19 @@ class SourceMap:
     lines: dict[int, list[tuple[int, int, n.Token]]]
 
 
-_SOURCE_MAPS: dict[str, SourceMap] = {}
+# Keyed weakly by the generated code objects: a map lives as long as its function (a run
+# list dropped from the interpreter's cache, a procedure redefined, a project let go takes
+# its maps with it), and no project can see another's.
+_SOURCE_MAPS: weakref.WeakKeyDictionary[CodeType, SourceMap] = weakref.WeakKeyDictionary()
 _COUNTER = itertools.count()
+
+
+def _codes_of(code: CodeType) -> Iterator[CodeType]:
+    """Give a code object and the ones nested in it (a frame may run any of them)."""
+    yield code
+    for constant in code.co_consts:
+        if isinstance(constant, CodeType):
+            yield from _codes_of(constant)
 
 
 class FunctionBuilder:
@@ -82,9 +94,12 @@ class FunctionBuilder:
         filename = f"<logo:{next(_COUNTER)}:{procedure or 'top'}>"
         source = "\n".join(self.lines) + "\n"
         code = compile(source, filename, "exec")
-        _SOURCE_MAPS[filename] = SourceMap(procedure, self.spans)
         exec(code, namespace)  # the source is ours: generated from the tree just above
-        return namespace.pop(name)
+        function = namespace.pop(name)
+        source_map = SourceMap(procedure, self.spans)
+        for generated in _codes_of(function.__code__):
+            _SOURCE_MAPS[generated] = source_map
+        return function
 
 
 # --- from a Python failure back to the Logo source --------------------------------------------
@@ -95,13 +110,13 @@ def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
     innermost: tuple[CodeType, int, int | None] | None = None
     while traceback is not None:
         code = traceback.tb_frame.f_code
-        if code.co_filename in _SOURCE_MAPS:
+        if code in _SOURCE_MAPS:
             innermost = (code, traceback.tb_lasti, traceback.tb_lineno)
         traceback = traceback.tb_next
     if innermost is None:
         return error
     code, last_instruction, line = innermost
-    source_map = _SOURCE_MAPS[code.co_filename]
+    source_map = _SOURCE_MAPS[code]
     positions = list(code.co_positions())
     index = last_instruction // 2
     if index >= len(positions):

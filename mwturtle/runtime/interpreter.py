@@ -31,6 +31,7 @@ from ..language.reader import read, tokens_of_value
 from ..language.sourcemap import locate
 from ..language.treeify import Arity
 from ..language.values import Value, show_form
+from .caches import RecentCache
 from .primitives import Primitive, all_primitives
 from .primitives.control import repeat_count
 from .primitives.logic import truth
@@ -164,9 +165,9 @@ class Interpreter(Environment):
         for name in self.procedures:
             namespace[python_name("U_", name)] = self._compile_on_first_call(name)
             namespace[python_name("G_", name)] = self._compile_generator_on_first_call(name)
-        self._compiled_lists: dict[tuple, Callable[[], Any]] = {}
-        self._compiled_generators: dict[tuple, Callable[[], Any]] = {}
-        self._compiled_commands: dict[tuple, Callable[[], Any]] = {}
+        self._compiled_lists: RecentCache[tuple, Callable[[], Any]] = RecentCache()
+        self._compiled_generators: RecentCache[tuple, Callable[[], Any]] = RecentCache()
+        self._compiled_commands: RecentCache[tuple, Callable[[], Any]] = RecentCache()
         self._waiting_procedures: frozenset[str] | None = None
 
     def _compile_on_first_call(self, name: str) -> Callable[..., Any]:
@@ -256,17 +257,18 @@ class Interpreter(Environment):
             return tokens[0].line, tokens[0].column
         return None, None
 
-    def _compiled(self, cache: dict, value: tuple, **mode: bool) -> Callable[[], Any]:
+    def _compiled(self, cache: RecentCache, value: tuple, **mode: bool) -> Callable[[], Any]:
         """Gives a list's function from `cache`, compiling it (in `mode`) the first time."""
         function = cache.get(value)
         if function is None:
             function = self.compiler.compile_list(self._tokens_of(value), **mode)
-            cache[value] = function
+            cache.put(value, function)
         return function
 
     def compiled_list(self, value: tuple) -> Callable[[], Any]:
-        """Gives the function that runs a list (compiled once per generation and value)."""
-        function = self._compiled_lists.get(value)  # the hot path, looked up inline
+        """Gives the function that runs a list (compiled once per generation and value, as
+        long as it is among the recently run: see `RecentCache`)."""
+        function = self._compiled_lists.young.get(value)  # the hot path, looked up inline
         return function if function is not None else self._compiled(self._compiled_lists, value)
 
     def compiled_commands(self, value: tuple) -> Callable[[], Any]:

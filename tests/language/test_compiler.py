@@ -16,7 +16,7 @@ def test_literal_control_lists_compile_inline_and_output_is_a_return() -> None:
     interpreter.run("to f :n\nrepeat :n [if repcount = 3 [output repcount]]\noutput 0\nend")
     assert interpreter.run("print f 5 print f 2") == "3\n0\n"
     function = interpreter.namespace[python_name("U_", "f")]
-    assert _SOURCE_MAPS[function.__code__.co_filename].procedure == "f"
+    assert _SOURCE_MAPS[function.__code__].procedure == "f"
     names = set(function.__code__.co_names)
     # the loop and the test are Python's own: no call of the run-time repeat or if
     assert "P_repeat" not in names and "P_if" not in names
