@@ -62,7 +62,8 @@ class Project:
 
     def run(self, source: str, ticks: int = 0) -> str:
         """Gives back what the source printed, after running it and then `ticks` ticks
-        (processes and errors of processes print too). The run is logged, failed or not:
+        (processes and errors of processes print too; nothing is given back of what went to
+        `interpreter.on_output` as it was written). The run is logged, failed or not:
         up to its error it changed the project, so a recomputation does it again."""
         entry = LoggedRun(source, ticks, self.page.tick)
         self.log.append(entry)

@@ -234,10 +234,13 @@ class Interpreter(Environment):
     # --- running -------------------------------------------------------------------------
 
     def write(self, text: str) -> None:
-        """Takes what print, show and type write."""
-        self._output.append(text)
+        """Takes what print, show and type write: to `on_output` as it is written when it
+        is set (the command line, the magic), else kept for `take_output` (never both, so a
+        long run that streams keeps nothing)."""
         if self.on_output is not None:
             self.on_output(text)
+        else:
+            self._output.append(text)
 
     def take_output(self) -> str:
         """Gives what was written since the last call, and forgets it."""

@@ -12,6 +12,7 @@ out of the shared table while others run (`variables.swap_out`), and puts them b
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
@@ -24,6 +25,9 @@ from .primitives.math import number
 from .variables import swap_in, swap_out
 
 TICKS_PER_TENTH = 6  # 60 ticks per second of simulated time; `wait 1` is a tenth
+# The latest process errors a page keeps (`forever [launch [fd "x]]` fails every tick): the
+# older are counted, not kept. Each is printed when it happens.
+KEPT_ERRORS = 100
 
 
 def wait_ticks(tenths: Value) -> int:
@@ -70,7 +74,8 @@ class Scheduler:
     def __init__(self, runtime: Any) -> None:
         self.runtime = runtime
         self.processes: list[Process] = []
-        self.errors: list[ProcessError] = []
+        self.errors: deque[ProcessError] = deque(maxlen=KEPT_ERRORS)  # the latest ones
+        self.errors_dropped = 0  # older errors no longer in `errors`
 
     @property
     def alive(self) -> bool:
@@ -137,12 +142,16 @@ class Scheduler:
         except BaseException as failure:
             process.alive = False
             process.bindings.clear()
-            error = runtime.as_logo_error(failure)
+            # Kept (in `errors`) without the frames of the failure: its place is in it already.
+            error = runtime.as_logo_error(failure).with_traceback(None)
+            error.__context__ = None
             if error.kind == "stopped":
                 raise error from None
             if not getattr(error, "stop_signal", False):
                 owner_name = getattr(process.owner, "name", "") or "page"
                 report = ProcessError(owner_name, tick, error)
+                if len(self.errors) == KEPT_ERRORS:
+                    self.errors_dropped += 1
                 self.errors.append(report)
                 runtime.write(report.describe() + "\n")
         finally:
