@@ -6,12 +6,16 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from .errors import LogoError
 from .project import Project
 from .views.png import render_png
 from .views.svg import render_svg
+
+# The largest side of a picture, in pixels: 8192 by 8192 is already a 256 MB image to draw.
+LARGEST_SIDE = 8192
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -34,19 +38,59 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _picture_size(text: str) -> tuple[int, int] | None:
+    """Gives the picture size `WxH` asks for, or None if it is not one we can draw."""
+    try:
+        width, height = (int(part) for part in text.lower().split("x"))
+    except ValueError:
+        return None
+    if not (1 <= width <= LARGEST_SIDE and 1 <= height <= LARGEST_SIDE):
+        return None
+    return width, height
+
+
+def _read_program(path: Path) -> str:
+    """Gives the text of the program, or raises `CommandError` saying why it cannot."""
+    try:
+        return path.read_text(encoding="utf-8")
+    except OSError as error:
+        raise CommandError(f"cannot read {path}: {error.strerror or error}", 2) from None
+    except UnicodeDecodeError as error:
+        raise CommandError(
+            f"{path} is not UTF-8 text (byte {error.object[error.start]:#04x} at "
+            f"position {error.start})",
+            2,
+        ) from None
+
+
+class CommandError(Exception):
+    """A failure the command line reports in one line, with its exit status."""
+
+    def __init__(self, message: str, status: int) -> None:
+        super().__init__(message)
+        self.status = status
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Runs the command line; gives the exit status (1 for a Logo error)."""
+    """Runs the command line; gives the exit status: 0, 1 for a Logo error or an output that
+    cannot be written, 2 for a wrong command (argparse's own) or a program that cannot be
+    read. Every failure is one line on stderr, never a traceback."""
     parser = _parser()
     arguments = parser.parse_args(argv)
+    size = _picture_size(arguments.size)
+    if size is None:
+        parser.error(
+            f"--size wants WxH, each from 1 to {LARGEST_SIDE}, like 640x480, not {arguments.size}"
+        )
     try:
-        width, height = (int(part) for part in arguments.size.lower().split("x"))
-    except ValueError:
-        parser.error(f"--size wants WxH, like 640x480, not {arguments.size}")
-    try:
-        source = arguments.file.read_text(encoding="utf-8")
-    except OSError as error:
+        return _run(arguments, *size)
+    except CommandError as error:
         print(f"mwturtle: {error}", file=sys.stderr)
-        return 2
+        return error.status
+
+
+def _run(arguments: argparse.Namespace, width: int, height: int) -> int:
+    source = _read_program(arguments.file)
     project = Project()
     project.interpreter.on_output = lambda text: print(text, end="", flush=True)
     status = 0
@@ -65,24 +109,40 @@ def main(argv: list[str] | None = None) -> int:
             elif name in recording.turtle_names:
                 observer = recording.index_of(name)
             else:
-                print(f"mwturtle: there is no turtle named {name}", file=sys.stderr)
-                return 2
+                raise CommandError(f"there is no turtle named {name}", 2)
         options = {"width": width, "height": height, "fit": arguments.fit}
         if arguments.png:
-            arguments.png.write_bytes(render_png(recording, None, observer, **options))
+            _write(arguments.png, lambda: render_png(recording, None, observer, **options))
         if arguments.svg:
-            arguments.svg.write_text(render_svg(recording, None, observer, **options))
+            _write(arguments.svg, lambda: render_svg(recording, None, observer, **options))
         if arguments.gif or arguments.html:
             from .notebook.export import render_gif, render_html  # noqa: PLC0415 - only if asked
 
             if arguments.gif:
-                arguments.gif.write_bytes(render_gif(recording, observer, **options))
+                _write(arguments.gif, lambda: render_gif(recording, observer, **options))
             if arguments.html:
-                html = render_html(
-                    recording, observer, width=width, height=height, title=arguments.file.stem
+                # A file name need not be UTF-8 (Linux gives its bytes as lone surrogates).
+                title = arguments.file.stem.encode("utf-8", "replace").decode("utf-8")
+                _write(
+                    arguments.html,
+                    lambda: render_html(
+                        recording, observer, width=width, height=height, title=title
+                    ),
                 )
-                arguments.html.write_text(html, encoding="utf-8")
     return status
+
+
+def _write(path: Path, render: Callable[[], bytes | str]) -> None:
+    """Writes what `render` gives to `path`, or raises `CommandError` saying why it cannot."""
+    try:
+        content = render()
+    except MemoryError:
+        raise CommandError(f"not enough memory to draw {path}", 1) from None
+    data = content.encode("utf-8") if isinstance(content, str) else content
+    try:
+        path.write_bytes(data)
+    except OSError as error:
+        raise CommandError(f"cannot write {path}: {error.strerror or error}", 1) from None
 
 
 if __name__ == "__main__":

@@ -1,0 +1,72 @@
+"""The command line never shows a traceback: a wrong command, an unreadable program or an
+output it cannot write is one line on stderr and exit status 2 (the command) or 1."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+PROGRAM = 'newturtle "t pd fd 50 print "done\n'
+
+
+def mwturtle(*arguments: str | Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "mwturtle.cli", *map(str, arguments)],
+        capture_output=True, text=True, check=False,
+    )
+
+
+@pytest.fixture
+def program(tmp_path: Path) -> Path:
+    path = tmp_path / "square.logo"
+    path.write_text(PROGRAM, encoding="utf-8")
+    return path
+
+
+def one_line(result: subprocess.CompletedProcess[str]) -> str:
+    assert "Traceback" not in result.stderr
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1 or lines[-1].startswith("mwturtle: error:"), result.stderr
+    return lines[-1]
+
+
+def test_a_program_that_is_not_utf8(tmp_path: Path) -> None:
+    path = tmp_path / "latin1.logo"
+    path.write_bytes('print "caf\xe9\n'.encode("latin-1"))
+    result = mwturtle("run", path)
+    assert result.returncode == 2
+    assert one_line(result) == f"mwturtle: {path} is not UTF-8 text (byte 0xe9 at position 10)"
+
+
+def test_a_missing_program(tmp_path: Path) -> None:
+    result = mwturtle("run", tmp_path / "none.logo")
+    assert result.returncode == 2
+    assert one_line(result).endswith("none.logo: No such file or directory")
+
+
+@pytest.mark.parametrize("size", ["0x0", "30000x30000", "640x-1", "640", "axb"])
+def test_a_picture_size_we_cannot_draw(program: Path, tmp_path: Path, size: str) -> None:
+    result = mwturtle("run", program, "--png", tmp_path / "out.png", "--size", size)
+    assert result.returncode == 2
+    assert one_line(result) == (
+        f"mwturtle: error: --size wants WxH, each from 1 to 8192, like 640x480, not {size}"
+    )
+    assert not (tmp_path / "out.png").exists()
+
+
+@pytest.mark.parametrize("flag", ["--png", "--svg", "--gif", "--html"])
+def test_an_output_that_cannot_be_written(program: Path, tmp_path: Path, flag: str) -> None:
+    result = mwturtle("run", program, flag, tmp_path)  # a directory
+    assert result.returncode == 1
+    assert one_line(result) == f"mwturtle: cannot write {tmp_path}: Is a directory"
+    assert result.stdout == "done\n"
+
+
+def test_the_smallest_and_a_large_picture_are_drawn(program: Path, tmp_path: Path) -> None:
+    for size in ("1x1", "3000x20"):
+        result = mwturtle("run", program, "--png", tmp_path / f"{size}.png", "--size", size)
+        assert result.returncode == 0, result.stderr
+        assert (tmp_path / f"{size}.png").read_bytes().startswith(b"\x89PNG")
