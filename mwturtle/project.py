@@ -83,6 +83,7 @@ class Project:
                 finally:
                     entry.ticks_run = page.tick - before
             entry.failed_in = None
+            self._merge_clock_runs()
         except LogoError as error:
             entry.interrupted = error.kind == "stopped"
             error.output = getattr(error, "output", "") + interpreter.take_output()  # type: ignore[attr-defined]
@@ -90,6 +91,24 @@ class Project:
         finally:
             self.page.record()
         return printed + interpreter.take_output()
+
+    def _merge_clock_runs(self) -> None:
+        """Makes the last two runs one when both only ran the clock, one after the other
+        (a live page asks for a few ticks at a time): replayed, N ticks then M ticks are
+        N + M ticks, and an hour of live play is one entry of the log, not thousands."""
+        if len(self.log) < 2:
+            return
+        previous, last = self.log[-2], self.log[-1]
+        if (
+            previous.source == last.source == ""
+            and previous.failed_in is None
+            and not previous.interrupted
+            and previous.ticks == previous.ticks_run
+            and previous.start_tick + previous.ticks_run == last.start_tick
+        ):
+            previous.ticks += last.ticks
+            previous.ticks_run += last.ticks_run
+            self.log.pop()
 
     def _run_ticks(self, count: int) -> None:
         self.interpreter.execute(lambda: self.world.run_ticks(count))

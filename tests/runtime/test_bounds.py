@@ -83,3 +83,17 @@ def test_streamed_output_is_not_kept_as_well() -> None:
     assert project.interpreter._output == []
     project.interpreter.on_output = None
     assert project.run("print 2") == "2\n"
+
+
+def test_live_chunks_of_ticks_are_one_entry_of_the_log() -> None:
+    project = Project()
+    project.run('newturtle "t pd forever [fd 1 rt 1]')
+    for _ in range(100):
+        project.run("", ticks=6)
+    assert [(entry.source != "", entry.ticks_run) for entry in project.log] == [
+        (True, 0), (False, 600)
+    ]
+    pose = project.page.turtles["t"].page_pose()
+    project.recompute()
+    assert project.page.tick == 600
+    assert project.page.turtles["t"].page_pose() == pose
