@@ -17,6 +17,8 @@ forward.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 
@@ -47,7 +49,7 @@ DEFAULT_MAX_EVENTS = 2**18  # 262 144 events, 28 bytes each: about 7 MB
 LARGEST_TICK = 2**31 - 1  # ticks are int32 on the wire
 
 
-def _check_fits(what: str, columns: list[ArrayLike]) -> None:
+def _check_fits(what: str, columns: Sequence[ArrayLike]) -> None:
     """Raise ValueError unless every value is finite as the float32 the columns store."""
     with np.errstate(over="ignore", invalid="ignore"):
         values = np.asarray(np.stack([np.asarray(c, np.float64) for c in columns]), np.float32)
@@ -366,8 +368,10 @@ class Recording:
             _check_fits("segments", [segment_columns[name] for name in names])
         if row_count:
             self._checked_turtles(frame_columns["turtle"])
-            names = ("x", "y", "heading", "size", "color")
-            _check_fits("frames", [frame_columns[name] for name in names])
+            _check_fits(
+                "frames",
+                [frame_columns[name] for name in ("x", "y", "heading", "size", "color")],
+            )
         if not room:
             self._add_ticks_one_by_one(segment_columns, frame_columns)
             return

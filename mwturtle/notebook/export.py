@@ -25,7 +25,7 @@ GIF_FPS = 20
 PAGE_LABEL = "page"
 # What JSON may hold that a <script> element or a JavaScript parser reads otherwise: `</script`
 # or `<!--` would end or change the element, U+2028/U+2029 end a line in older JavaScript.
-SCRIPT_UNSAFE = {
+SCRIPT_UNSAFE: dict[str, str | int | None] = {
     "<": "\\u003c",
     ">": "\\u003e",
     "&": "\\u0026",
