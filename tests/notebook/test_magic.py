@@ -185,3 +185,14 @@ def test_magic_options_leave_the_logo_as_written() -> None:
     assert split_options('--ticks 5 --quiet print "a') == (["--ticks", "5", "--quiet"], 'print "a')
     assert split_options("--ticks=5") == (["--ticks=5"], "")
     assert split_options("stop") == ([], "stop")
+
+
+def test_a_turtle_gone_to_infinity_is_a_logo_error_in_the_cell(shell: InteractiveShell) -> None:
+    captured = run(shell, "--ticks 3", 'newturtle "far pd setvelocity [1e308 0]')
+    assert captured.stderr.splitlines()[0] == (
+        "its velocity would take far out of reach at tick 1: to [1e+308 0], "
+        "more than 1e+38 from the centre"
+    )
+    assert "Traceback" not in captured.stderr and "UsageError" not in captured.stderr
+    captured = run(shell, "--quiet", "setvelocity [1 0] print xcor")
+    assert captured.stdout == "0\n"
