@@ -24,20 +24,27 @@ def vector_text(values: Iterable[float]) -> str:
     return "[" + " ".join(number_text(value) for value in values) + "]"
 
 
+def plain_name(name: str) -> str:
+    """Give a name as it can stand in plain text: a character that is not printable (a line
+    break, a terminal's escape, which a notebook turns into colours) as its \\u escape."""
+    return "".join(c if c.isprintable() else f"\\u{ord(c):04x}" for c in name)
+
+
 def page_summary(page: Any, observer: str | None = None) -> str:
     """Give the summary of a page: its name and tick, then one line per turtle with its
     page position, heading, velocity and mass (hidden turtles say so)."""
-    head = f"page {page.name}, tick {page.tick}"
+    head = f"page {plain_name(page.name)}, tick {page.tick}"
     if observer:
-        head += f", seen from {observer}"
+        head += f", seen from {plain_name(observer)}"
     lines = [head]
     if not page.turtles:
         lines.append("  (no turtles)")
-    width = max((len(name) for name in page.turtles), default=0)
+    names = {name: plain_name(name) for name in page.turtles}
+    width = max((len(name) for name in names.values()), default=0)
     for name, turtle in page.turtles.items():
         pose = turtle.page_pose()
         parts = [
-            f"  {name.ljust(width)}",
+            f"  {names[name].ljust(width)}",
             f"pos {vector_text((pose.x, pose.y))}",
             f"heading {number_text(pose.heading)}",
             f"velocity {vector_text(getattr(turtle, 'velocity', (0.0, 0.0)))}",

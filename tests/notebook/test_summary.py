@@ -32,3 +32,12 @@ def test_the_summary_lists_every_turtle_and_says_hidden() -> None:
         "  b          pos [0 0]  heading 0  velocity [0 0]  mass 1",
     ]
     assert page_summary(Project().page).splitlines() == ["page page1, tick 0", "  (no turtles)"]
+
+
+def test_a_name_that_is_not_printable_stays_on_its_line() -> None:
+    project = project_with('newturtle "|a\nb\u001b[31mc| newturtle "|<b>|')
+    assert page_summary(project.page).splitlines() == [
+        "page page1, tick 0",
+        "  a\\u000ab\\u001b[31mc  pos [0 0]  heading 0  velocity [0 0]  mass 1",
+        "  <b>                  pos [0 0]  heading 0  velocity [0 0]  mass 1",
+    ]
