@@ -35,6 +35,8 @@ ARC_STEP_DEGREES = 2.0
 # keeps positions as float32 (at most about 3.4e38), and a move past this (or to infinity, or
 # to NaN) is refused with a Logo error rather than recorded as something no view can draw.
 REACH = 1e38
+# In wrap mode, how many times one move may cross the page (each crossing is a segment).
+MOST_CROSSINGS = 10_000
 PAGE_MODES = ("window", "wrap", "fence")
 DEFAULT_WIDTH, DEFAULT_HEIGHT = 640, 480
 WHITE = 9.0
@@ -137,6 +139,8 @@ class Page:
         Logo error naming `by` (the primitive, or the dynamics): nothing moves."""
         if self.mode == "fence" and turtle.carrier is None:
             self._check_fence(turtle, new_pose)
+        elif self.mode == "wrap" and turtle.carrier is None and turtle.pen_down:
+            self._check_crossings(turtle, new_pose, by)
         carried = turtle.carried()
         if (
             carried
@@ -243,6 +247,18 @@ class Page:
                     raise self._out_of_reach(by, moved, (x, y))
         finally:
             turtle.pose = old_pose
+
+    def _check_crossings(self, turtle: Turtle, new_pose: Pose, by: str) -> None:
+        """In wrap mode a line is drawn in one piece per crossing of the page: a move across
+        it more than `MOST_CROSSINGS` times is refused (the page would only fill up)."""
+        (x0, y0), (x1, y1) = turtle.page_pose().position, turtle.placement.apply(new_pose.position)
+        crossings = abs(x1 - x0) / self.width + abs(y1 - y0) / self.height
+        if not crossings <= MOST_CROSSINGS:
+            raise LogoError(
+                "custom",
+                text=f"{by} would take {turtle.name} across the page more than "
+                f"{MOST_CROSSINGS} times (wrap)",
+            )
 
     def check_position(self, turtle: Turtle, by: str) -> None:
         """Raises the Logo error of a turtle put out of `REACH` (by `by`) other than by a

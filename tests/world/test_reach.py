@@ -180,3 +180,16 @@ def test_the_command_line_reports_it_in_one_line(tmp_path) -> None:
         "more than 1e+38 from the centre\n"
     )
     assert (tmp_path / "far.png").read_bytes().startswith(b"\x89PNG")
+
+
+def test_a_move_across_a_wrapped_page_too_many_times_is_refused() -> None:
+    project = Project()
+    with pytest.raises(LogoError) as caught:
+        project.run('newturtle "t wrap pd fd 100 setpos [1e30 0]')
+    assert caught.value.message == (
+        "setpos would take t across the page more than 10000 times (wrap)"
+    )
+    assert project.run("show pos") == "[0 100]\n"
+    project.run("fd 48000")  # 100 times round: drawn
+    assert project.page.recording.segment_count == 102
+    healthy(project)
