@@ -33,6 +33,8 @@ MESSAGES: dict[str, str] = {
     "stopped": "Stopped!",
     "too_deep": "this instruction nests too deeply (thousands of levels inside each other)",
     "list_too_deep": "lists nested more than {depth} deep",
+    "out_of_reach": "{name} would take {turtle} out of reach at tick {tick}: to {position},"
+    " more than {reach} from the centre",
     "custom": "{text}",
 }
 

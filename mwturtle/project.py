@@ -16,7 +16,7 @@ from .errors import LogoError
 from .recording import Recording
 from .runtime.interpreter import Interpreter
 from .world.dynamics import InitialValues, state_of
-from .world.page import Page
+from .world.page import REACH, Page
 from .world.vocabulary import world_primitives
 from .world.world import World
 
@@ -62,7 +62,8 @@ class Project:
 
     def run(self, source: str, ticks: int = 0) -> str:
         """Gives back what the source printed, after running it and then `ticks` ticks
-        (processes and errors of processes print too). The run is logged, failed or not:
+        (processes and errors of processes print too; nothing is given back of what went to
+        `interpreter.on_output` as it was written). The run is logged, failed or not:
         up to its error it changed the project, so a recomputation does it again."""
         entry = LoggedRun(source, ticks, self.page.tick)
         self.log.append(entry)
@@ -82,6 +83,7 @@ class Project:
                 finally:
                     entry.ticks_run = page.tick - before
             entry.failed_in = None
+            self._merge_clock_runs()
         except LogoError as error:
             entry.interrupted = error.kind == "stopped"
             error.output = getattr(error, "output", "") + interpreter.take_output()  # type: ignore[attr-defined]
@@ -89,6 +91,24 @@ class Project:
         finally:
             self.page.record()
         return printed + interpreter.take_output()
+
+    def _merge_clock_runs(self) -> None:
+        """Makes the last two runs one when both only ran the clock, one after the other
+        (a live page asks for a few ticks at a time): replayed, N ticks then M ticks are
+        N + M ticks, and an hour of live play is one entry of the log, not thousands."""
+        if len(self.log) < 2:
+            return
+        previous, last = self.log[-2], self.log[-1]
+        if (
+            previous.source == last.source == ""
+            and previous.failed_in is None
+            and not previous.interrupted
+            and previous.ticks == previous.ticks_run
+            and previous.start_tick + previous.ticks_run == last.start_tick
+        ):
+            previous.ticks += last.ticks
+            previous.ticks_run += last.ticks_run
+            self.log.pop()
 
     def _run_ticks(self, count: int) -> None:
         self.interpreter.execute(lambda: self.world.run_ticks(count))
@@ -241,6 +261,10 @@ def _pair(what: str, value: tuple[float, float] | None) -> tuple[float, float] |
         raise LogoError("custom", text=f"an initial {what} is two numbers, not {value!r}") from None
     if not (math.isfinite(x) and math.isfinite(y)):
         raise LogoError("custom", text=f"an initial {what} must be finite, not {value!r}")
+    if what == "position" and not (abs(x) <= REACH and abs(y) <= REACH):
+        raise LogoError(
+            "custom", text=f"an initial position must be within {REACH:g} of the centre"
+        )
     return (x, y)
 
 

@@ -22,6 +22,17 @@ from .serialization import chunk_base64
 GIF_FRAMES = FRAMES
 GIF_FPS = FPS
 PAGE_LABEL = "page"
+# What JSON may hold that a <script> element or a JavaScript parser reads otherwise: `</script`
+# or `<!--` would end or change the element, U+2028/U+2029 end a line in older JavaScript.
+SCRIPT_UNSAFE: dict[str, str | int | None] = {
+    "<": "\\u003c",
+    ">": "\\u003e",
+    "&": "\\u0026",
+    "\u2028": "\\u2028",
+    "\u2029": "\\u2029",
+}
+
+
 gif_ticks = animation_ticks  # the ticks a GIF shows (its old name)
 ANIMATIONS = {".gif": "gif", ".webp": "webp", ".apng": "apng"}  # by file suffix
 
@@ -41,6 +52,13 @@ def render_gif(
     return render_animation(
         recording, observer, "gif", width=width, height=height, frames=frames, fps=fps, fit=fit
     )
+
+
+def script_json(value: Any) -> str:
+    """Give `value` as JSON that can stand inside a <script> element: every character that
+    HTML or JavaScript would read as markup or a line end is written as a \\u escape."""
+    text = json.dumps(value)
+    return text.translate(str.maketrans(SCRIPT_UNSAFE))
 
 
 def render_html(
@@ -71,7 +89,7 @@ def render_html(
         "revision": 0,
     }
     bundle = js_bundle("standalone.js")
-    if "</script" in bundle.lower():
+    if "</script" in bundle.lower() or "<!--" in bundle:
         raise ValueError("the player's code cannot be embedded in a <script> element")
     setup = {"traits": traits, "chunk": chunk_base64(recording), "page": page}
     return "\n".join(
@@ -86,7 +104,7 @@ def render_html(
             '<div id="mwturtle-player"></div>',
             '<script type="module">',
             bundle,
-            f"const setup = {json.dumps(setup)};",
+            f"const setup = {script_json(setup)};",
             'const holder = document.getElementById("mwturtle-player");',
             "window.mwturtleView = mountStandalone(holder, setup);",
             "</script>",
