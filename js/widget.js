@@ -2,13 +2,15 @@
 // protocol with the kernel, and the frame loop. Everything but new data works without the
 // kernel: play, step, reset, speed, timeline, zoom, fit, pan, page and observer switches.
 //
-// Protocol (docs/notebook.md): the view sends {type: "request", page, from_tick,
-// generation, advance}; the kernel answers {type: "chunk", page, generation, tick_from,
-// live, errors} with the chunk's bytes as one buffer (or as `data_b64` where buffers do not
-// travel). A new view asks from tick 0; a live view at the end of what it has asks from its
-// last tick with `advance` ticks to compute. `generation` (a trait) changes when the run was
-// recomputed: everything held is dropped. `revision` changes when a cell ran: views ask for
-// what is new.
+// Protocol (docs/notebook.md): a view starts from the `snapshot` trait (the page as its cell
+// left it, shown at `shown_tick`); without one it sends {type: "request", page, from_tick,
+// generation, advance} from tick 0. The kernel answers {type: "chunk", page, generation,
+// tick_from, live, errors} with the chunk's bytes as one buffer (or as `data_b64` where
+// buffers do not travel), or {type: "error", page, about, message}, shown in the status
+// line. A live view at the end of what it has asks from its last tick with `advance` ticks
+// to compute. `generation` (a trait) changes when this widget's slider recomputed the run:
+// everything held is dropped and the new snapshot loaded. The view tells the kernel when it
+// is made and taken away ({type: "view", state}); the kernel closes a widget with no view.
 
 import { base64ToBytes, decodeChunk } from "./decode.js";
 import { PlayerRecording } from "./recording.js";
@@ -28,7 +30,10 @@ export const TRAITS = [
   "observer_labels",
   "observer_inline",
   "generation",
-  "revision",
+  "snapshot",
+  "shown_tick",
+  "live",
+  "initial",
 ];
 
 const SPEEDS = [
@@ -65,14 +70,18 @@ function browserEnvironment(window) {
 }
 
 /** Give the status line: tick, state, errors of processes. */
-export function statusText({ tick, lastTick, live, pending, errors, empty }) {
-  if (empty) return pending ? "loading…" : "nothing recorded yet";
+export function statusText({ tick, lastTick, live, pending, errors, empty, problem = null }) {
+  if (empty) {
+    if (problem) return `kernel: ${problem}`;
+    return pending ? "loading…" : "nothing recorded yet";
+  }
   let text = `tick ${tick} / ${lastTick}`;
   if (live) text += pending ? " · live, computing…" : " · live";
   if (errors && errors.length) {
     const count = errors.length === 1 ? "1 process error" : `${errors.length} process errors`;
     text += ` · ${count}: ${errors[errors.length - 1]}`;
   }
+  if (problem) text += ` · kernel: ${problem}`;
   return text;
 }
 
@@ -125,21 +134,82 @@ export class PageView {
     controls.appendChild(this.pageSelect);
     this.observerSelect = element(document, "select", { "data-control": "observer", title: "seen from" });
     controls.appendChild(this.observerSelect);
+    this.initialControls = this._initialControls(document);
     this.status = element(document, "div", { class: "mwturtle-status" });
     this.status.style.cssText = "font:12px monospace;color:#333;white-space:pre-wrap";
     this.printed = element(document, "pre", { class: "mwturtle-printed" });
     this.printed.style.cssText = "font:12px monospace;margin:2px 0;max-height:8em;overflow:auto";
-    this.root.append(this.canvas, controls, this.status, this.printed);
+    this.root.append(this.canvas, controls, this.initialControls, this.status, this.printed);
     el.appendChild(this.root);
     this.root.__mwturtle = this; // an inspection hook for tests and benchmarks
 
     this._syncSpeed();
     this._syncPages();
     this._syncObserver();
+    this._syncInitial();
     this._bindControls();
     this._bindModel();
     this.ticker = new Ticker(environment || browserEnvironment(window), (now) => this.frame(now));
-    this.request(0);
+    this._tell({ type: "view", state: "opened" });
+    this._loadSnapshot();
+    this.requestDraw();
+  }
+
+  /** The turtle selector and the initial velocity and mass inputs (the sliders' row). */
+  _initialControls(document) {
+    const row = element(document, "div", { class: "mwturtle-initial" });
+    row.style.cssText = "display:flex;flex-wrap:wrap;gap:6px;align-items:center;margin:2px 0;font:12px sans-serif";
+    this.turtleSelect = element(document, "select", { "data-control": "turtle", title: "turtle" });
+    row.append(element(document, "span", {}, "turtle"), this.turtleSelect);
+    this.initialInputs = {};
+    for (const [name, step] of [["vx", "0.01"], ["vy", "0.01"], ["mass", "0.1"]]) {
+      const input = element(document, "input", { type: "number", step, "data-control": name, title: name });
+      input.style.width = "6em";
+      row.append(element(document, "span", {}, name), input);
+      this.initialInputs[name] = input;
+    }
+    return row;
+  }
+
+  _syncInitial() {
+    const initial = this.model.get("initial") || {};
+    const names = Object.keys(initial);
+    this.initialControls.style.display = names.length ? "flex" : "none";
+    const document = this.el.ownerDocument;
+    const current = names.includes(this.turtleSelect.value) ? this.turtleSelect.value : names[0];
+    this.turtleSelect.replaceChildren(...names.map((name) => element(document, "option", { value: name }, name)));
+    if (current === undefined) return;
+    this.turtleSelect.value = current;
+    const state = initial[current];
+    this.initialInputs.vx.value = String(state.velocity[0]);
+    this.initialInputs.vy.value = String(state.velocity[1]);
+    this.initialInputs.mass.value = String(state.mass);
+  }
+
+  /** Send a message to the kernel, unless the widget is gone (closed by the kernel). */
+  _tell(message) {
+    try {
+      this.model.send(message);
+    } catch (error) {
+      // a closed model cannot send: nothing is waiting for an answer then
+    }
+  }
+
+  /** Start from the page as its cell left it (the snapshot), or ask the kernel for it. */
+  _loadSnapshot() {
+    const page = this.model.get("page");
+    const snapshot = this.model.get("snapshot");
+    this.stores.delete(page);
+    const store = this.store(page);
+    if (!snapshot || !snapshot.byteLength) {
+      this.request(0);
+      return;
+    }
+    store.recording.applyChunk(decodeChunk(snapshot));
+    store.live = Boolean(this.model.get("live"));
+    this.player.setRecording(store.recording);
+    const shown = this.model.get("shown_tick");
+    this.tick = Math.max(store.recording.firstTick, Math.min(store.recording.lastTick, shown ?? store.recording.lastTick));
     this.requestDraw();
   }
 
@@ -161,12 +231,10 @@ export class PageView {
       this.dataGeneration = this.model.get("generation");
       this.stores.clear();
       this.player.setRecording(null);
-      this.request(0);
+      this.playing = false;
+      this._loadSnapshot();
     });
-    this._on("change:revision", () => {
-      const store = this.store();
-      this.request(store.recording.empty ? 0 : store.recording.lastTick);
-    });
+    this._on("change:initial", () => this._syncInitial());
     this._on("change:observer_choice", () => this._syncObserver());
     this._on("change:observer_turtles", () => this._syncObserver());
     this._on("change:observer_labels", () => this._syncObserver());
@@ -243,6 +311,10 @@ export class PageView {
       this.model.set("observer_choice", Number(this.observerSelect.value));
       this.model.save_changes();
     });
+    this._listen(this.turtleSelect, "change", () => this._syncInitial());
+    for (const [name, input] of Object.entries(this.initialInputs)) {
+      this._listen(input, "change", () => this.changeInitial(name, Number(input.value)));
+    }
     this._listen(this.canvas, "wheel", (event) => {
       event.preventDefault();
       const box = this.canvas.getBoundingClientRect();
@@ -299,6 +371,20 @@ export class PageView {
     this.requestDraw();
   }
 
+  /** A slider moved: ask the kernel to recompute the run with that initial value. */
+  changeInitial(name, value) {
+    const turtle = this.turtleSelect.value;
+    if (!turtle || !Number.isFinite(value)) return;
+    const message = { type: "initial", turtle };
+    if (name === "mass") message.mass = value;
+    else message.velocity = [Number(this.initialInputs.vx.value), Number(this.initialInputs.vy.value)];
+    const store = this.store();
+    store.pending = true;
+    store.problem = null;
+    this._tell(message);
+    this.requestDraw();
+  }
+
   zoom(factor, x, y) {
     this.player.setViewport(zoomedViewport(this.player.viewport(), factor, x, y));
     this.requestDraw();
@@ -317,7 +403,7 @@ export class PageView {
   store(page = this.model.get("page")) {
     let store = this.stores.get(page);
     if (!store) {
-      store = { recording: new PlayerRecording(), live: false, errors: [], pending: false, pendingSince: 0 };
+      store = { recording: new PlayerRecording(), live: false, errors: [], pending: false, pendingSince: 0, problem: null };
       this.stores.set(page, store);
     }
     return store;
@@ -331,14 +417,23 @@ export class PageView {
     if (store.pending && now - store.pendingSince < REQUEST_RETRY_MS && !(fromTick === 0 && store.recording.empty)) return;
     store.pending = true;
     store.pendingSince = now;
-    this.model.send({ type: "request", page, from_tick: fromTick, generation: this.dataGeneration, advance });
+    this._tell({ type: "request", page, from_tick: fromTick, generation: this.dataGeneration, advance });
   }
 
   /** Take a message from the kernel. */
   receive(message, buffers) {
+    if (message && message.type === "error") {
+      const store = this.store(typeof message.page === "string" ? message.page : undefined);
+      store.pending = false;
+      store.problem = String(message.message);
+      if (message.about === "request") store.live = false; // asking again would fail again
+      this.requestDraw();
+      return;
+    }
     if (!message || message.type !== "chunk") return;
     if (message.generation !== this.dataGeneration) return; // from before a recomputation
     const store = this.store(message.page);
+    store.problem = null;
     const bytes = buffers && buffers.length ? buffers[0] : base64ToBytes(message.data_b64 || "");
     const chunk = decodeChunk(bytes);
     const recording = store.recording;
@@ -415,10 +510,12 @@ export class PageView {
       pending: store.pending,
       errors: store.errors,
       empty: recording.empty,
+      problem: store.problem,
     });
   }
 
   destroy() {
+    this._tell({ type: "view", state: "closed" });
     this.ticker.stop();
     for (const [event, handler] of this.listeners) this.model.off(event, handler);
     for (const [target, event, handler, options] of this.domListeners) target.removeEventListener(event, handler, options);

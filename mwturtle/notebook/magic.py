@@ -26,6 +26,7 @@ from IPython.display import display
 
 from ..errors import LogoError
 from ..project import Project
+from .lifecycle import watch_cells
 
 DEFAULT_PROJECT = "default"
 
@@ -130,7 +131,6 @@ class LogoMagics(Magics):
         if command == "stop":
             for page in workspace.project.world.pages.values():
                 page.scheduler.stop_all()
-            _notify(workspace.project)
             return
         if command == "view" or not rest:
             self._show(workspace, arguments)
@@ -170,7 +170,6 @@ class LogoMagics(Magics):
             for name, procedure in interpreter.procedures.items():
                 if before.get(name) is not procedure:
                     workspace.sources[name] = source
-            _notify(project)
         return ok
 
     def _show(self, workspace: _Workspace, arguments: argparse.Namespace) -> None:
@@ -188,15 +187,12 @@ def _print_now(text: str) -> None:
     sys.stdout.flush()
 
 
-def _notify(project: Project) -> None:
-    """Tell the project's open widgets that it changed (only if any were ever made)."""
-    widget_module = sys.modules.get(f"{__package__}.widget")
-    if widget_module is not None:
-        widget_module.link_for(project).changed()
-
-
 def register(ipython: Any) -> LogoMagics:
     """Register the magics with an IPython shell; gives them (they hold the projects)."""
     magics = LogoMagics(ipython)
     ipython.register_magics(magics)
+    if not getattr(ipython, "_mwturtle_watches_cells", False):
+        # Re-running a cell closes the widgets it showed before (see lifecycle).
+        watch_cells(ipython)
+        ipython._mwturtle_watches_cells = True
     return magics

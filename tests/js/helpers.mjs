@@ -138,7 +138,10 @@ export const DEFAULT_TRAITS = {
   observer_labels: ["page", "a", "b"],
   observer_inline: false,
   generation: 0,
-  revision: 0,
+  snapshot: null,
+  shown_tick: 0,
+  live: false,
+  initial: {},
 };
 
 /** A 2D context that counts what is drawn. */

@@ -11,6 +11,8 @@ function mount(traits = {}) {
   return { window, el, model, cleanup, view };
 }
 
+const requests = (model) => model.sent.filter((message) => message.type === "request");
+
 const chunkReply = (generation, tickFrom, live, bytes, page = "page1") => [
   { type: "chunk", page, generation, tick_from: tickFrom, live, errors: [] },
   [new DataView(bytes)],
@@ -24,7 +26,10 @@ test("the view reads only the traits it declares", () => {
 
 test("a new view asks for the whole recording, then draws it", () => {
   const { window, model, view } = mount();
-  assert.deepEqual(model.sent, [{ type: "request", page: "page1", from_tick: 0, generation: 0, advance: 0 }]);
+  assert.deepEqual(model.sent, [
+    { type: "view", state: "opened" },
+    { type: "request", page: "page1", from_tick: 0, generation: 0, advance: 0 },
+  ]);
   model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(10)));
   window.frame();
   assert.equal(view.tick, 10, "shows the last tick, as the PNG does");
@@ -45,7 +50,7 @@ test("play replays a finished run from the start, and stops at the end", () => {
   for (let index = 0; index < 20; index += 1) window.frame(16);
   assert.equal(view.tick, 10);
   assert.equal(view.playing, false);
-  assert.equal(model.sent.length, 1, "a finished run asks the kernel for nothing");
+  assert.equal(requests(model).length, 1, "a finished run asks the kernel for nothing");
 });
 
 test("live: at the end of what it has, the view asks for more ticks", () => {
@@ -57,7 +62,7 @@ test("live: at the end of what it has, the view asks for more ticks", () => {
   const request = model.sent.at(-1);
   assert.deepEqual(request, { type: "request", page: "page1", from_tick: 10, generation: 0, advance: 60 });
   window.frame(16);
-  assert.equal(model.sent.length, 2, "one request in flight at a time");
+  assert.equal(requests(model).length, 2, "one request in flight at a time");
   model.emit("msg:custom", ...chunkReply(0, 10, true, walkChunk(70, { tickFrom: 10 })));
   for (let index = 0; index < 10; index += 1) window.frame(16);
   assert.ok(view.tick > 15, `tick ${view.tick}`);
@@ -78,7 +83,7 @@ test("step, reset and the timeline move the playhead without the kernel", () => 
   view.timeline.dispatch("input");
   window.frame();
   assert.equal(view.player.lastDrawn.tick, 7);
-  assert.equal(model.sent.length, 1);
+  assert.equal(requests(model).length, 1);
 });
 
 test("switching the observer redraws the whole history from it", () => {
@@ -91,7 +96,7 @@ test("switching the observer redraws the whole history from it", () => {
   window.frame();
   assert.equal(view.player.observer, 0);
   assert.equal(layer.clearRect, cleared + 1, "the trail layer was drawn again");
-  assert.equal(model.sent.length, 1, "no kernel round trip");
+  assert.equal(requests(model).length, 1, "no kernel round trip");
 });
 
 test("a recomputation drops everything; chunks of older generations are ignored", () => {
@@ -107,11 +112,68 @@ test("a recomputation drops everything; chunks of older generations are ignored"
   assert.equal(view.store().recording.lastTick, 4);
 });
 
-test("a new revision asks for what is new; a gap asks again from what it has", () => {
+test("a view starts from its cell's snapshot, at the cell's tick, asking nothing", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 6, live: true });
+  window.frame();
+  assert.equal(requests(model).length, 0, "the snapshot is all it needs");
+  assert.equal(view.tick, 6);
+  assert.equal(view.player.lastDrawn.tick, 6);
+  assert.equal(view.store().live, true);
+  model.set("snapshot", new DataView(walkChunk(3)));
+  window.frame();
+  assert.equal(view.store().recording.lastTick, 10, "a later snapshot alone changes nothing");
+  model.set("generation", 1);
+  window.frame();
+  assert.equal(view.store().recording.lastTick, 3, "a recomputation loads the new snapshot");
+  assert.equal(requests(model).length, 0);
+});
+
+test("an error answer ends the wait and shows in the status line", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(5)), live: true, shown_tick: 5 });
+  view.act("play");
+  window.frame(16);
+  assert.equal(requests(model).length, 1, "live: asks for more");
+  assert.equal(view.store().pending, true);
+  model.emit("msg:custom", { type: "error", page: "page1", about: "request", message: "there is no page named page1" }, []);
+  window.frame(16);
+  assert.equal(view.store().pending, false);
+  assert.equal(view.store().live, false, "no more live requests after a refused one");
+  assert.match(view.status.textContent, /kernel: there is no page named page1/);
+});
+
+test("the turtle's initial values: shown from the trait, a change asks for a recomputation", () => {
+  const initial = { a: { velocity: [1, 2], mass: 1 }, b: { velocity: [0, 0.5], mass: 3 } };
+  const { model, view } = mount({ snapshot: new DataView(walkChunk(5)), initial });
+  assert.equal(view.initialControls.style.display, "flex");
+  assert.equal(view.initialInputs.vy.value, "2");
+  view.turtleSelect.value = "b";
+  view.turtleSelect.dispatch("change");
+  assert.equal(view.initialInputs.mass.value, "3");
+  view.initialInputs.vy.value = "4";
+  view.initialInputs.vy.dispatch("change");
+  assert.deepEqual(model.sent.at(-1), { type: "initial", turtle: "b", velocity: [0, 4] });
+  view.initialInputs.mass.value = "2";
+  view.initialInputs.mass.dispatch("change");
+  assert.deepEqual(model.sent.at(-1), { type: "initial", turtle: "b", mass: 2 });
+  const { view: plain } = mount();
+  assert.equal(plain.initialControls.style.display, "none", "no sliders without initial values");
+});
+
+test("the view tells the kernel when it is made and taken away", () => {
+  const { model, cleanup } = mount({ snapshot: new DataView(walkChunk(5)) });
+  assert.deepEqual(model.sent, [{ type: "view", state: "opened" }]);
+  cleanup();
+  assert.deepEqual(model.sent.at(-1), { type: "view", state: "closed" });
+  const closed = mount({ snapshot: new DataView(walkChunk(5)) });
+  closed.model.send = () => {
+    throw new Error("the model is closed");
+  };
+  closed.cleanup(); // a widget the kernel closed: no message, no exception
+});
+
+test("a gap asks again from what it has", () => {
   const { model, view } = mount();
   model.emit("msg:custom", ...chunkReply(0, 0, false, walkChunk(5)));
-  model.set("revision", 1);
-  assert.deepEqual(model.sent.at(-1), { type: "request", page: "page1", from_tick: 5, generation: 0, advance: 0 });
   model.emit("msg:custom", ...chunkReply(0, 8, false, walkChunk(9, { tickFrom: 8 })));
   assert.equal(model.sent.at(-1).from_tick, 5);
   assert.equal(view.store().recording.lastTick, 5);
@@ -148,4 +210,5 @@ test("cleanup removes every listener it added", () => {
 test("the status line", () => {
   assert.equal(statusText({ tick: 3, lastTick: 9, live: true, pending: false, errors: [], empty: false }), "tick 3 / 9 · live");
   assert.equal(statusText({ empty: true, pending: true }), "loading…");
+  assert.equal(statusText({ empty: true, pending: false, problem: "gone" }), "kernel: gone");
 });

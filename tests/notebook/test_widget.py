@@ -1,5 +1,6 @@
-"""The page widget from Python: the output bundle, the chunk protocol, live ticks, the
-observer dropdown, and the sliders' recomputation."""
+"""The page widget from Python: its two outputs, the cell's own picture (later cells change
+nothing), the chunk protocol with an answer to every message, live ticks, the observer,
+and the sliders' recomputation."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from PIL import Image
 
 from mwturtle import Project
 from mwturtle.notebook import frontends
-from mwturtle.notebook.widget import PagePlayer, PageWidget, link_for
+from mwturtle.notebook.widget import STATIC_STYLE, PageWidget, static_bundle
 from mwturtle.recording import Recording
 
 E1 = """newturtle "black
@@ -36,50 +37,114 @@ def png_everywhere(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.delenv("MWTURTLE_TRANSPORT", raising=False)
 
 
+def tell(widget: PageWidget, sent, content) -> tuple[dict, list[bytes]]:
+    widget.send = sent  # type: ignore[method-assign]
+    count = len(sent.messages)
+    widget._on_message(widget, content, [])
+    return sent.last if len(sent.messages) > count else ({}, [])
+
+
 def request(widget: PageWidget, sent, **content) -> tuple[dict, list[bytes]]:
-    widget.player.send = sent  # type: ignore[method-assign]
     message = {"type": "request", "page": "page1", "from_tick": 0, "generation": 0, "advance": 0}
-    widget.player._on_message(widget.player, {**message, **content}, [])
-    return sent.last
+    return tell(widget, sent, {**message, **content})
 
 
-def test_the_bundle_has_the_widget_a_png_with_a_drawing_and_a_stable_text() -> None:
+def picture(png: bytes) -> np.ndarray:
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+
+
+def test_the_static_figure_has_the_png_with_a_drawing_and_a_stable_text() -> None:
     widget = PageWidget(e1(ticks=180))
-    data = widget._repr_mimebundle_()
-    assert data["application/vnd.jupyter.widget-view+json"]["model_id"] == widget.model_id
-    image = np.asarray(Image.open(io.BytesIO(base64.b64decode(data["image/png"]))).convert("RGB"))
+    image = picture(widget.png())
     assert image.shape == (480, 640, 3)
     drawn = np.argwhere(image.min(axis=2) < 200)
     assert len(drawn) > 200, "a half circle of trail and two turtles"
-    # The half circle of radius 100 lies left of... its leftmost point is the page centre - 100.
+    # The half circle of radius 100: its leftmost point is the page centre - 100.
     assert abs(drawn[:, 1].min() - (320 - 100)) <= 12
-    text = data["text/plain"]
-    assert text == PageWidget(e1(ticks=180))._repr_mimebundle_()["text/plain"]
+    bundle = static_bundle(widget.png(), widget.summary(), 640, 480)
+    assert base64.b64decode(bundle["image/png"]) == widget.png()
+    assert 'class="mwturtle-static"' in bundle["text/html"]
+    assert f"<style>{STATIC_STYLE}</style>" in bundle["text/html"]
+    assert bundle["image/png"] in bundle["text/html"], "the same picture as an <img>"
+    text = bundle["text/plain"]
+    assert text == PageWidget(e1(ticks=180)).summary()
     assert "0x" not in text and "object at" not in text
     assert text.splitlines() == [
         "page page1, tick 180",
         "  black  pos [0 0]  heading 180  velocity [0 0]  mass 1",
         "  gray   pos [-100 0]  heading 180  velocity [0 0]  mass 1",
     ]
-    assert repr(widget) == "PageWidget(page='page1', tick=180, turtles=2)"
+    assert repr(widget) == "PageWidget(page page1, tick 180)"
 
 
-def test_vscode_and_colab_get_no_png(monkeypatch: pytest.MonkeyPatch) -> None:
-    widget = PageWidget(e1(ticks=1))
-    monkeypatch.setenv("VSCODE_PID", "1234")
-    assert "image/png" not in widget._repr_mimebundle_()
-    monkeypatch.setenv("MWTURTLE_STATIC_PNG", "1")
-    assert "image/png" in widget._repr_mimebundle_()
+def test_the_widget_view_is_a_second_output_with_no_text() -> None:
+    widget = PageWidget(e1(ticks=3))
+    data = widget._repr_mimebundle_()
+    assert set(data) == {"application/vnd.jupyter.widget-view+json", "text/plain"}
+    assert data["application/vnd.jupyter.widget-view+json"]["model_id"] == widget.model_id
+    assert data["text/plain"] == ""
+
+
+def test_the_widget_is_one_model_and_its_layout() -> None:
+    from ipywidgets.widgets.widget import _instances
+
+    before = set(_instances)
+    widget = PageWidget(e1(ticks=3))
+    made = set(_instances) - before
+    assert made == {widget.model_id, widget.layout.model_id}
+    widget.close()
+    assert not (set(_instances) & made), "closing takes the layout too"
 
 
 def test_unknown_arguments_raise() -> None:
     project = e1()
     with pytest.raises(TypeError):
         PageWidget(project, colour="red")  # type: ignore[call-arg]
-    with pytest.raises(TypeError, match="unknown arguments: colour"):
-        PagePlayer(link_for(project), colour="red")
     with pytest.raises(ValueError, match="no page named moon"):
         PageWidget(project, page="moon")
+    with pytest.raises(ValueError, match="no turtle named moon"):
+        PageWidget(project, observer="moon")
+
+
+# --- the cell's own picture ---------------------------------------------------------------
+
+
+def test_the_snapshot_is_the_recording_as_the_cell_left_it() -> None:
+    project = e1(ticks=30)
+    widget = PageWidget(project)
+    assert widget.snapshot == project.page.recording.to_bytes(0)
+    assert widget.shown_tick == 30 and widget.live is True
+    assert widget.recording.last_tick == 30
+
+
+def test_later_cells_change_nothing_of_an_earlier_figure() -> None:
+    project = e1(ticks=90)
+    widget = PageWidget(project)
+    png, summary, snapshot = widget.png(), widget.summary(), widget.snapshot
+    project.run("gray, transfix", ticks=30)
+    project.run("clean", ticks=30)
+    assert widget.observer is None and widget.observer_labels[widget.observer_choice] == "page"
+    assert (widget.png(), widget.summary(), widget.snapshot) == (png, summary, snapshot)
+    later = PageWidget(project)
+    assert later.observer == 1, "a new figure follows the transfix"
+    assert later.summary().splitlines()[0] == "page page1, tick 150, seen from gray"
+    assert not np.array_equal(picture(later.png()), picture(png))
+
+
+def test_a_reset_or_recomputation_breaks_no_earlier_figure(sent) -> None:
+    project = Project()
+    project.run('newturtle "t pd fd 50', ticks=2)
+    widget = PageWidget(project)
+    png, text = widget.png(), repr(widget)
+    project.reset()
+    assert (widget.png(), repr(widget)) == (png, text)
+    assert widget.summary().startswith("page page1, tick 2")
+    content, _ = request(widget, sent, from_tick=2, advance=10)
+    assert content["type"] == "error" and "reset or recomputed" in content["message"]
+    assert project.page.tick == 0, "the new project was not run by the old view"
+
+
+# --- the browser's messages: every one gets an answer --------------------------------------
 
 
 def test_a_request_from_0_gets_the_whole_recording(sent) -> None:
@@ -111,17 +176,47 @@ def test_a_live_request_computes_the_next_ticks_once(sent) -> None:
     assert sent.last[0]["live"] is False
 
 
-def test_requests_are_bounded_and_old_generations_restart_from_0(sent) -> None:
+def test_requests_are_bounded(sent) -> None:
     project = e1(ticks=10)
     widget = PageWidget(project)
     request(widget, sent, from_tick=10, advance=10**6)
     assert project.page.tick == 10 + 600
-    content, _ = request(widget, sent, from_tick=500, generation=-3)
-    assert content["tick_from"] == 0
-    sent.messages.clear()
-    widget.player._on_message(widget.player, {"type": "nonsense"}, [])
-    widget.player._on_message(widget.player, {"type": "request", "page": "nowhere"}, [])
-    assert sent.messages == []
+
+
+@pytest.mark.parametrize(
+    ("content", "answer"),
+    [
+        ({"type": "nonsense"}, "unknown message type 'nonsense'"),
+        ("request", "must be a JSON object"),
+        ({"type": "request", "page": "nowhere"}, "no page named nowhere"),
+        ({"type": "request", "from_tick": "ten"}, "from_tick must be a whole number"),
+        ({"type": "request", "from_tick": -1}, "from_tick must be a whole number from 0 up"),
+        ({"type": "request", "advance": float("nan")}, "advance must be a whole number"),
+        ({"type": "request", "page": 3}, "page must be a page name"),
+        ({"type": "initial", "turtle": "black"}, "gives a velocity or a mass"),
+        ({"type": "initial", "turtle": "black", "velocity": [1]}, "velocity must be [vx vy]"),
+        ({"type": "initial", "turtle": "black", "mass": "x"}, "mass must be a finite number"),
+        ({"type": "view", "state": "gone"}, "opened or closed"),
+    ],
+)
+def test_a_malformed_or_unknown_message_gets_an_error_answer(sent, content, answer) -> None:
+    widget = PageWidget(e1(ticks=3))
+    reply, buffers = tell(widget, sent, content)
+    assert reply["type"] == "error" and buffers == []
+    assert answer in reply["message"]
+    asked = content.get("page") if isinstance(content, dict) else None
+    assert reply["page"] == ("nowhere" if asked == "nowhere" else "page1")
+    # The widget still works.
+    assert request(widget, sent)[0]["type"] == "chunk"
+
+
+def test_the_last_view_going_away_closes_the_widget(sent) -> None:
+    widget = PageWidget(e1(ticks=3))
+    for state in ("opened", "opened", "closed"):
+        widget._on_message(widget, {"type": "view", "state": state}, [])
+    assert widget.comm is not None, "one view is left"
+    widget._on_message(widget, {"type": "view", "state": "closed"}, [])
+    assert widget.comm is None
 
 
 def test_base64_transport(monkeypatch: pytest.MonkeyPatch, sent) -> None:
@@ -141,37 +236,22 @@ def test_process_errors_and_printing_travel_with_the_chunk(sent) -> None:
     assert content["output"].startswith("tick\n")
 
 
-def test_the_observer_dropdown_offers_page_and_every_turtle_and_follows_transfix() -> None:
+def test_the_observer_selector_offers_page_and_every_turtle_and_starts_at_the_transfix() -> None:
     project = e1(ticks=3)
     widget = PageWidget(project)
-    assert widget.observer_dropdown.options == ("page", "black", "gray")
-    assert widget.player.observer_turtles == [-1, 0, 1]
+    assert widget.observer_labels == ["page", "black", "gray"]
+    assert widget.observer_turtles == [-1, 0, 1]
     assert widget.observer is None
     project.run("gray, transfix")
-    link_for(project).changed()
-    assert widget.observer_dropdown.index == 2
-    assert widget.player.observer_choice == 2
-    assert widget.observer == 1
+    widget = PageWidget(project)
+    assert widget.observer_choice == 2 and widget.observer == 1
     assert widget.summary().splitlines()[0].endswith("seen from gray")
-    project.run('newturtle "blue')
-    link_for(project).changed()
-    assert widget.observer_dropdown.options[-1] == "blue"
-    assert widget.observer_dropdown.index == 2, "a new turtle does not move the choice"
-
-
-def test_a_cell_bumps_the_revision_of_open_views() -> None:
-    project = e1(ticks=3)
-    first, second = PageWidget(project), PageWidget(project)
-    before = first.player.revision, second.player.revision
-    project.run("", ticks=2)
-    link_for(project).changed()
-    assert (first.player.revision, second.player.revision) == (before[0] + 1, before[1] + 1)
 
 
 def test_the_png_is_seen_from_the_chosen_observer() -> None:
     widget = PageWidget(e1(ticks=90))
     from_page = widget.png()
-    widget.player.observer_choice = 2
+    widget.observer_choice = 2
     assert widget.png() != from_page
 
 
@@ -209,23 +289,31 @@ def test_a_slider_recomputes_the_run_from_tick_0(sent) -> None:
     project = Project()
     project.run(E7, ticks=100)
     widget = PageWidget(project)
-    assert widget.turtle_dropdown.options == ("a", "b")
-    assert widget.vx_slider.value == 1.0 and widget.vy_slider.value == 1.0
-    assert not widget.vx_slider.continuous_update
+    earlier = PageWidget(project)
+    earlier_snapshot = earlier.snapshot
+    assert widget.initial == {
+        "a": {"velocity": [1.0, 1.0], "mass": 1.0},
+        "b": {"velocity": [1.0, 0.5], "mass": 1.0},
+    }
     before = project.page.turtles["a"].page_pose()
-    generation = widget.player.generation
-    widget.vy_slider.value = 2.0
-    assert widget.player.generation == generation + 1
+    generation = widget.generation
+    tell(widget, sent, {"type": "initial", "turtle": "a", "velocity": [1.0, 2.0]})
+    assert widget.generation == generation + 1
     after = project.page.turtles["a"].page_pose()
     assert project.page.tick == 100
     assert after.y > before.y, "a faster start upwards ends higher"
-    content, buffers = request(widget, sent, generation=widget.player.generation)
+    assert widget.initial["a"]["velocity"] == [1.0, 2.0]
+    assert widget.snapshot == project.page.recording.to_bytes(0), "the view loads the new run"
+    assert earlier.snapshot == earlier_snapshot, "another figure keeps its own run"
+    content, buffers = request(widget, sent, generation=widget.generation)
     assert content["generation"] == generation + 1
     assert Recording.from_bytes(buffers[0]).last_tick == 100
-    widget.turtle_dropdown.value = "b"
-    assert widget.vy_slider.value == 0.5
-    widget.mass_slider.value = 3.0
+    tell(widget, sent, {"type": "initial", "turtle": "b", "mass": 3.0})
     assert project.initial_state()["b"]["mass"] == 3.0
+    generation = widget.generation
+    reply, _ = tell(widget, sent, {"type": "initial", "turtle": "nobody", "mass": 2.0})
+    assert reply["type"] == "error" and "no turtle named nobody" in reply["message"]
+    assert widget.generation == generation, "nothing was recomputed"
 
 
 @needs_dynamics

@@ -1,0 +1,186 @@
+"""What the browser asks the page widget's kernel side, and the answers (docs/notebook.md,
+"The chunk protocol"): every message gets one, a chunk or an error, so the view never
+waits on a request that was dropped.
+
+    {type: "request", page, from_tick, generation, advance}  -> chunk (or error)
+    {type: "initial", turtle, velocity: [vx, vy] | mass: m}  -> recomputed run (or error)
+    {type: "view", state: "opened" | "closed"}               -> counted, no answer
+    anything else                                            -> error
+
+`ProjectLink` is what the widgets of one project share: the generation of its run (it
+changes when a slider recomputes it) and the errors of live ticks.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass
+from typing import Any
+
+from ..errors import LogoError
+from ..project import Project
+
+MAX_ADVANCE = 600  # ticks one request may make the kernel compute
+ERRORS_SENT = 5  # the latest process errors go with each chunk, for the status line
+VIEW_STATES = ("opened", "closed")
+
+
+class BadMessage(ValueError):
+    """A message from the browser that the kernel cannot act on; its text is the answer."""
+
+
+def _whole(content: dict[str, Any], key: str, default: int = 0) -> int:
+    value = content.get(key, default)
+    if value is None:
+        return default
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise BadMessage(f"{key} must be a whole number, not {value!r}")
+    if value != int(value) or value < 0:
+        raise BadMessage(f"{key} must be a whole number from 0 up, not {value!r}")
+    return int(value)
+
+
+def _number(value: Any, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise BadMessage(f"{what} must be a finite number, not {value!r}")
+    return float(value)
+
+
+@dataclass(frozen=True)
+class Request:
+    """A request for the records of `page` from `from_tick` on, `advance` more ticks if live."""
+
+    page: str
+    from_tick: int
+    generation: int | None
+    advance: int
+
+
+@dataclass(frozen=True)
+class InitialChange:
+    """A slider moved: turtle `turtle` starts with this velocity or mass."""
+
+    turtle: str
+    velocity: tuple[float, float] | None
+    mass: float | None
+
+
+@dataclass(frozen=True)
+class ViewChange:
+    """A view of the widget was made or taken away in the browser."""
+
+    opened: bool
+
+
+def parse(content: Any, default_page: str) -> Request | InitialChange | ViewChange:
+    """Give what a browser message asks for; raises BadMessage with the answer's text."""
+    if not isinstance(content, dict):
+        raise BadMessage(f"a message must be a JSON object, not {type(content).__name__}")
+    kind = content.get("type")
+    if kind == "request":
+        page = content.get("page") or default_page
+        if not isinstance(page, str):
+            raise BadMessage(f"page must be a page name, not {page!r}")
+        generation = content.get("generation")
+        if generation is not None:
+            generation = _whole(content, "generation")
+        return Request(
+            page=page,
+            from_tick=_whole(content, "from_tick"),
+            generation=generation,
+            advance=min(_whole(content, "advance"), MAX_ADVANCE),
+        )
+    if kind == "initial":
+        turtle = content.get("turtle")
+        if not isinstance(turtle, str) or not turtle:
+            raise BadMessage(f"turtle must be a turtle's name, not {turtle!r}")
+        velocity = content.get("velocity")
+        mass = content.get("mass")
+        if velocity is None and mass is None:
+            raise BadMessage("an initial change gives a velocity or a mass")
+        if velocity is not None:
+            if not isinstance(velocity, list | tuple) or len(velocity) != 2:
+                raise BadMessage(f"velocity must be [vx vy], not {velocity!r}")
+            velocity = (_number(velocity[0], "vx"), _number(velocity[1], "vy"))
+        return InitialChange(
+            turtle=turtle,
+            velocity=velocity,
+            mass=None if mass is None else _number(mass, "mass"),
+        )
+    if kind == "view":
+        state = content.get("state")
+        if state not in VIEW_STATES:
+            raise BadMessage(f"a view is opened or closed, not {state!r}")
+        return ViewChange(opened=state == "opened")
+    raise BadMessage(f"unknown message type {kind!r}")
+
+
+def error_message(text: str, page: str, about: Any) -> dict[str, Any]:
+    """Give the answer to a message the kernel could not act on."""
+    return {"type": "error", "page": page, "about": about if isinstance(about, str) else None,
+            "message": text}
+
+
+class ProjectLink:
+    """What the widgets of one project share: the generation of its run, and the errors
+    of live ticks and recomputations, by page."""
+
+    def __init__(self, project: Project) -> None:
+        self.project = project
+        self.generation = 0
+        self.notes: dict[str, list[str]] = {}
+
+    def errors(self, page_name: str) -> list[str]:
+        """Give the descriptions of the errors of a page's processes and live ticks."""
+        page = self.project.world.pages.get(page_name)
+        reports = [] if page is None else [report.describe() for report in page.scheduler.errors]
+        return (reports + self.notes.get(page_name, []))[-ERRORS_SENT:]
+
+    def note(self, page_name: str, error: LogoError) -> None:
+        notes = self.notes.setdefault(page_name, [])
+        notes.append(error.describe())
+        del notes[:-ERRORS_SENT]  # only the latest are ever sent
+
+    def advance(self, page_name: str, from_tick: int, ticks: int) -> str:
+        """Run a live page for `ticks` more ticks, unless the browser asking already lacks
+        fewer; gives what the processes printed."""
+        world = self.project.world
+        page = world.pages[page_name]
+        if not page.scheduler.alive or page.recording.last_tick - from_tick >= ticks:
+            return ""
+        previous = world.page
+        world.page = page  # processes of that page talk to its turtles
+        try:
+            return self.project.run("", ticks=ticks)
+        except LogoError as error:
+            self.note(page_name, error)
+            return getattr(error, "output", "")
+        finally:
+            if previous.name in world.pages:
+                world.page = previous
+
+    def recompute(self, page_name: str, change: InitialChange) -> LogoError | None:
+        """Give a turtle new initial values and recompute the run; gives the error that
+        stopped or marred it. A recomputed run is a new generation."""
+        world = self.project.world
+        problem = None
+        try:
+            self.project.set_initial(change.turtle, velocity=change.velocity, mass=change.mass)
+        except LogoError as error:
+            self.note(page_name, error)
+            problem = error
+        if self.project.world is not world:
+            self.generation += 1
+        return problem
+
+
+_links: weakref.WeakKeyDictionary[Project, ProjectLink] = weakref.WeakKeyDictionary()
+
+
+def link_for(project: Project) -> ProjectLink:
+    """Give the link shared by the widgets of a project."""
+    link = _links.get(project)
+    if link is None:
+        link = _links[project] = ProjectLink(project)
+    return link
