@@ -10,7 +10,7 @@ import subprocess
 import pytest
 
 from mwturtle.notebook.assets import MODULES, js_bundle, js_directory
-from mwturtle.notebook.widget import PagePlayer
+from mwturtle.notebook.widget import PageWidget
 
 
 def test_the_js_modules_are_found_and_bundled() -> None:
@@ -50,7 +50,7 @@ def test_the_bundle_is_one_valid_es_module(tmp_path, entry: str) -> None:
 def test_the_traits_python_declares_are_the_ones_js_reads() -> None:
     declared = {
         name
-        for name in PagePlayer.class_trait_names(sync=True)
+        for name in PageWidget.class_trait_names(sync=True)
         if not name.startswith("_")
         and name not in {"layout", "tabbable", "tooltip", "comm", "keys", "log"}
     }

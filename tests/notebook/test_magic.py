@@ -33,7 +33,8 @@ def run(shell: InteractiveShell, line: str, cell: str | None = None):
 
 
 def widget_texts(captured) -> list[str]:
-    return [output.data["text/plain"] for output in captured.outputs]
+    """The summaries of the static figures shown (each is followed by its widget view)."""
+    return [output.data["text/plain"] for output in captured.outputs if "image/png" in output.data]
 
 
 def test_load_ext_registers_the_cell_and_line_magic(shell: InteractiveShell) -> None:
@@ -55,8 +56,36 @@ def test_a_cell_runs_then_ticks_then_shows_the_page(shell: InteractiveShell) -> 
     (text,) = widget_texts(captured)
     assert text.splitlines()[0] == "page page1, tick 90"
     assert "gray   pos [0 -100]  heading 90" in text
-    widget_view = captured.outputs[0].data["application/vnd.jupyter.widget-view+json"]
-    assert widget_view["model_id"]
+    static, live = captured.outputs
+    assert set(static.data) == {"image/png", "text/html", "text/plain"}
+    assert live.data["application/vnd.jupyter.widget-view+json"]["model_id"]
+    assert live.data["text/plain"] == ""
+
+
+def test_running_a_cell_again_closes_the_widgets_it_showed(
+    shell: InteractiveShell, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from ipywidgets.widgets.widget import _instances
+
+    from mwturtle.notebook.lifecycle import on_screen
+
+    def run_as_cell(cell_id: str, deleted: tuple[str, ...] = ()) -> None:
+        # What JupyterLab sends with an execution: the cell's id and the deleted cells.
+        metadata = {"cellId": cell_id, "deletedCells": list(deleted)}
+        monkeypatch.setattr(shell, "parent_header", {"metadata": metadata}, raising=False)
+        with capture_output():
+            shell.run_cell("%%logo --reset --ticks 2\n" + E1, store_history=False)
+
+    run_as_cell("a")
+    models = len(_instances)
+    for _ in range(30):
+        run_as_cell("a")
+    assert len(_instances) == models, "the live models grow with the cells, not the runs"
+    run_as_cell("b")
+    assert len(_instances) == models + 2, "a widget is one model and its layout"
+    run_as_cell("c", deleted=("b",))
+    assert len(_instances) == models + 2, "a deleted cell's widget is closed"
+    assert len(on_screen) >= 2
 
 
 def test_the_project_persists_across_cells_and_reset_starts_afresh(shell: InteractiveShell) -> None:
