@@ -1,0 +1,83 @@
+"""Widget lifecycle in a real kernel (ipykernel through jupyter_client): one cell run 30
+times keeps the live widget models of one figure, as JupyterLab sends the cell's id with
+each execution; without ids (a script driving the kernel) they stay bounded."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+jupyter_client = pytest.importorskip("jupyter_client", reason="the test extra is not installed")
+
+from mwturtle.notebook.lifecycle import MAX_LIVE  # noqa: E402
+
+CELL = """%%logo --reset --ticks 5
+newturtle "black
+newturtle "gray setpos [100 0]
+gray, pd stick_to "black
+black, forever [right 1]"""
+COUNT = "from ipywidgets.widgets.widget import _instances; print(len(_instances))"
+REPLY_SECONDS = 120  # a bound on each reply, so a hung kernel fails instead of hanging
+
+
+@pytest.fixture
+def kernel() -> Iterator[Any]:
+    root = str(Path(__file__).resolve().parents[2])
+    environment = dict(os.environ, PYTHONPATH=root + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    environment.pop("VSCODE_PID", None)
+    manager = jupyter_client.KernelManager(kernel_name="python3")
+    manager.start_kernel(env=environment)
+    client = manager.client()
+    client.start_channels()
+    client.wait_for_ready(timeout=REPLY_SECONDS)
+    try:
+        yield client
+    finally:
+        client.stop_channels()
+        manager.shutdown_kernel(now=True)
+
+
+def execute(client: Any, code: str, cell_id: str | None = None) -> str:
+    """Run code as a front end does (with the cell's id in the metadata); give its stdout
+    and stderr."""
+    content = {"code": code, "silent": False, "store_history": True, "user_expressions": {},
+               "allow_stdin": False, "stop_on_error": True}
+    metadata = {"cellId": cell_id, "deletedCells": []} if cell_id else {}
+    message = client.session.msg("execute_request", content, metadata=metadata)
+    client.shell_channel.send(message)
+    text = ""
+    while True:
+        reply = client.get_iopub_msg(timeout=REPLY_SECONDS)
+        if reply["parent_header"].get("msg_id") != message["header"]["msg_id"]:
+            continue
+        if reply["msg_type"] == "stream":
+            text += reply["content"]["text"]
+        if reply["msg_type"] == "error":
+            text += "\n".join(reply["content"]["traceback"])
+        if reply["msg_type"] == "status" and reply["content"]["execution_state"] == "idle":
+            return text
+
+
+def test_one_cell_run_30_times_keeps_one_figure_alive(kernel: Any) -> None:
+    assert execute(kernel, "%load_ext mwturtle") == ""
+    execute(kernel, CELL, cell_id="cell-1")
+    first = int(execute(kernel, COUNT))
+    assert first == 2, "one widget: the page widget and its layout"
+    for _ in range(30):
+        assert "Traceback" not in execute(kernel, CELL, cell_id="cell-1")
+    assert int(execute(kernel, COUNT)) == first
+    execute(kernel, CELL, cell_id="cell-2")
+    assert int(execute(kernel, COUNT)) == 2 * first
+
+
+def test_without_cell_ids_the_live_models_are_bounded(kernel: Any) -> None:
+    execute(kernel, "%load_ext mwturtle")
+    execute(kernel, "import mwturtle.notebook.lifecycle as l; l.on_screen.limit = 5")
+    for _ in range(12):
+        execute(kernel, CELL)
+    assert int(execute(kernel, COUNT)) == 2 * 5
+    assert MAX_LIVE >= 5
