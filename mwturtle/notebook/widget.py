@@ -48,14 +48,14 @@ from .summary import page_summary
 PAGE_LABEL = "page"
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 
-# The static figure's style: hide it while the widget view after it is live; hide that
-# view's output while it has no element in it (JupyterLab's "Loading widget..." and
-# "Error displaying widget: model not found" are bare text). Scoped to our figures.
+# The static figure's style: while the widget view after it is live, hide the static one;
+# while it is not (JupyterLab's "Loading widget..." or "Error displaying widget: model not
+# found", an exported page with no widget code), hide the view's output. Scoped to our
+# figures; no nested :has(), which CSS does not allow.
 STATIC_STYLE = (
     ".jp-OutputArea-child:has(.mwturtle-static):has(+ .jp-OutputArea-child .mwturtle-page)"
     "{display:none}"
-    ".jp-OutputArea-child:has(.mwturtle-static) + .jp-OutputArea-child:has(> "
-    f'.jp-OutputArea-output[data-mime-type="{WIDGET_VIEW}"]:not(:has(*)))'
+    ".jp-OutputArea-child:has(.mwturtle-static) + .jp-OutputArea-child:not(:has(.mwturtle-page))"
     "{display:none}"
 )
 

@@ -1,6 +1,6 @@
-"""A real browser for the notebook: JupyterLab on 127.0.0.1 (a free port, a fresh root, a
-random token), Debian's chromium driven by Playwright. One server and one browser for the
-whole session.
+"""A real browser for the notebook: JupyterLab and Notebook 7 on 127.0.0.1 (each on a free
+port, with a fresh root and a random token), Debian's chromium driven by Playwright. One
+server of each and one browser for the whole session.
 
 Chromium or Playwright missing is a failure, not a skip: CI installs them (.ci/run). For a
 quick local run, MWTURTLE_SKIP_BROWSER=1 skips these tests.
@@ -62,13 +62,16 @@ def _free_port() -> int:
 
 @dataclass
 class Lab:
-    """A running JupyterLab: where it is, its token and its root folder."""
+    """A running JupyterLab (or Notebook 7): where it is, its token and its root folder."""
 
     base: str
     token: str
     root: Path
+    application: str = "jupyterlab"
 
     def url(self, notebook: str) -> str:
+        if self.application == "notebook":
+            return f"{self.base}/notebooks/{notebook}?token={self.token}"
         # `reset`: a clean workspace, not the tabs another page had open.
         return f"{self.base}/lab/tree/{notebook}?reset&token={self.token}"
 
@@ -85,10 +88,9 @@ def _wait_for(url: str) -> None:
     raise RuntimeError(f"JupyterLab did not answer at {url}")
 
 
-@pytest.fixture(scope="session")
-def lab() -> Iterator[Lab]:
-    """JupyterLab serving a fresh temporary root."""
-    root = Path(tempfile.mkdtemp(prefix="mwturtle_lab_"))
+def _serve(application: str) -> Iterator[Lab]:
+    """Run `python -m <application>` (jupyterlab or notebook) on a fresh temporary root."""
+    root = Path(tempfile.mkdtemp(prefix=f"mwturtle_{application}_"))
     port, token = _free_port(), secrets.token_hex(16)
     config = root / ".jupyter_config"
     (config / "labconfig").mkdir(parents=True)
@@ -102,16 +104,17 @@ def lab() -> Iterator[Lab]:
         JUPYTERLAB_WORKSPACES_DIR=str(root / ".jupyter_workspaces"),
     )
     environment.pop("VSCODE_PID", None)
+    expose = "LabApp" if application == "jupyterlab" else "JupyterNotebookApp"
     command = [
         sys.executable,
         "-m",
-        "jupyterlab",
+        application,
         "--no-browser",
         "--ip=127.0.0.1",
         f"--port={port}",
         f"--IdentityProvider.token={token}",
         f"--ServerApp.root_dir={root}",
-        "--LabApp.expose_app_in_browser=True",
+        f"--{expose}.expose_app_in_browser=True",
         "--allow-root",
     ]
     log = (root / "server.log").open("wb")
@@ -121,7 +124,7 @@ def lab() -> Iterator[Lab]:
     base = f"http://127.0.0.1:{port}"
     try:
         _wait_for(f"{base}/api/status?token={token}")
-        yield Lab(base, token, root)
+        yield Lab(base, token, root, application)
     finally:
         try:
             request = urllib.request.Request(
@@ -138,6 +141,18 @@ def lab() -> Iterator[Lab]:
                 server.wait()
         log.close()
         shutil.rmtree(root, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def lab() -> Iterator[Lab]:
+    """JupyterLab serving a fresh temporary root."""
+    yield from _serve("jupyterlab")
+
+
+@pytest.fixture(scope="session")
+def notebook7() -> Iterator[Lab]:
+    """Notebook 7 serving a fresh temporary root."""
+    yield from _serve("notebook")
 
 
 @pytest.fixture(scope="session")

@@ -1,6 +1,7 @@
 """The notebook in a real browser: the page widget plays E1 (pixels change, the trail is a
-circle, live ticks come from the kernel), the observer dropdown redraws from a turtle, a
-slider recomputes the run, and a Logo error reads as a message."""
+circle, live ticks come from the kernel), the observer selector redraws from a turtle, a
+reloaded page shows the figure as its cell left it, a slider recomputes the run, and a
+Logo error reads as a message."""
 
 from __future__ import annotations
 
@@ -64,7 +65,7 @@ def open_and_run(browser: Any, lab: Lab, name: str, cells: list[str]) -> Any:
     write_notebook(lab.root / name, cells)
     page = browser.new_page(viewport={"width": 1280, "height": 1000})
     page.errors = []  # type: ignore[attr-defined]
-    page.on("pageerror", lambda error: page.errors.append(str(error)))
+    page.on("pageerror", lambda error: page.errors.append(f"{error}\n{error.stack}"))
     page.goto(lab.url(name), wait_until="domcontentloaded")
     page.wait_for_function("() => window.jupyterapp !== undefined", timeout=WAIT_MS)
     idle = """() => { const w = window.jupyterapp.shell.currentWidget;
@@ -81,6 +82,13 @@ def open_and_run(browser: Any, lab: Lab, name: str, cells: list[str]) -> Any:
         timeout=WAIT_MS,
     )
     return page
+
+
+def page_errors(page: Any) -> list[str]:
+    """The page's uncaught errors, but Notebook 7's own one at start-up (its settings
+    loader reads a schema that is not there, with any notebook, widgets or not)."""
+    own = "/static/notebook/notebook_core."
+    return [error for error in page.errors if not (own in error and "'schema'" in error)]
 
 
 def kernel_says(page: Any, code: str) -> str:
@@ -144,14 +152,13 @@ def test_play_changes_the_pixels_and_draws_a_circle(e1_page: Any) -> None:
         if 90 < r < 110
     }
     assert len(angles) == 36, "the whole circle is drawn"
-    assert page.errors == []  # type: ignore[attr-defined]
+    assert page_errors(page) == []
 
 
 def test_the_observer_dropdown_redraws_from_a_turtle(e1_page: Any) -> None:
     page = e1_page
     from_page = page.evaluate(PIXELS, 0)
-    dropdown = page.locator(".widget-dropdown", has_text="seen from").locator("select")
-    dropdown.select_option(label="gray")
+    page.select_option(".mwturtle-page select[data-control=observer]", label="gray")
     page.wait_for_function(f"() => {view()}.player.observer === 1", timeout=WAIT_MS)
     time.sleep(0.2)  # let a frame be drawn (the wait above is on the state, not the pixels)
     page.wait_for_function(f"() => !{view()}.dirty", timeout=WAIT_MS)
@@ -159,7 +166,7 @@ def test_the_observer_dropdown_redraws_from_a_turtle(e1_page: Any) -> None:
     assert from_gray["points"] != from_page["points"]
     # Seen from gray, its own trail shrinks to where it stands: far fewer trail pixels.
     assert len(from_gray["points"]) < len(from_page["points"]) / 3
-    # The kernel's widget followed the link too (the dropdown is an ipywidget).
+    # The kernel's widget followed the choice too (for its PNG).
     said = kernel_says(
         page,
         "import gc\nfrom mwturtle.notebook.widget import PageWidget\n"
@@ -168,9 +175,9 @@ def test_the_observer_dropdown_redraws_from_a_turtle(e1_page: Any) -> None:
     assert "1" in said
 
 
-def test_a_reloaded_page_asks_for_the_whole_recording_again(e1_page: Any) -> None:
+def test_a_reloaded_page_shows_the_figure_as_its_cell_left_it(e1_page: Any) -> None:
     page = e1_page
-    held = page.evaluate(f"() => {view()}.store().recording.lastTick")
+    assert page.evaluate(f"() => {view()}.store().recording.lastTick") >= 400, "played live"
     # Saved, the outputs are on disk; the kernel still holds the widget's model.
     page.evaluate("() => window.jupyterapp.commands.execute('docmanager:save')")
     page.wait_for_function(
@@ -178,11 +185,11 @@ def test_a_reloaded_page_asks_for_the_whole_recording_again(e1_page: Any) -> Non
     )
     page.reload(wait_until="domcontentloaded")
     page.wait_for_function("() => window.jupyterapp !== undefined", timeout=WAIT_MS)
-    page.wait_for_function(
-        f"() => {view()} && {view()}.store().recording.lastTick >= {held}", timeout=WAIT_MS
-    )
-    assert page.evaluate(f"() => {view()}.tick") >= held, "shows the last tick again"
-    assert page.evaluate(f"() => {view()}.player.lastDrawn.segments") > 0
+    page.wait_for_function(f"() => {view()} && {view()}.player.lastDrawn", timeout=WAIT_MS)
+    # The cell ran no ticks: its figure is tick 0, whatever was played since.
+    assert page.evaluate(f"() => {view()}.tick") == 0
+    assert page.evaluate(f"() => {view()}.store().recording.lastTick") == 0
+    assert page.evaluate(f"() => {view()}.store().live") is True, "play goes on live"
 
 
 @pytest.fixture(scope="module")
@@ -197,12 +204,10 @@ def test_a_slider_recomputes_the_recording(e7_page: Any) -> None:
     page = e7_page
     first_generation = page.evaluate(f"() => {view()}.dataGeneration")
     before = page.evaluate(f"() => Array.from({view()}.store().recording.column('rows', 'y'))")
-    slider = page.locator(".widget-slider", has_text="vy")
-    readout = slider.locator(".widget-readout")
-    readout.click()
-    page.keyboard.press("Control+A")
-    page.keyboard.type("3")
-    page.keyboard.press("Enter")
+    vy = page.locator(".mwturtle-page input[data-control=vy]").first
+    assert vy.input_value() == "1"
+    vy.fill("3")
+    vy.press("Enter")
     page.wait_for_function(
         f"() => {view()}.dataGeneration > {first_generation} && !{view()}.store().recording.empty",
         timeout=WAIT_MS,
