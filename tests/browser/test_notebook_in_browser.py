@@ -207,7 +207,7 @@ def test_a_slider_recomputes_the_recording(e7_page: Any) -> None:
     vy = page.locator(".mwturtle-page input[data-control=vy]").first
     assert vy.input_value() == "1"
     vy.fill("3")
-    vy.press("Enter")
+    vy.press("Tab")  # the value is committed as the field loses focus
     page.wait_for_function(
         f"() => {view()}.dataGeneration > {first_generation} && !{view()}.store().recording.empty",
         timeout=WAIT_MS,
