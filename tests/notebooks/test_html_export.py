@@ -67,3 +67,42 @@ def test_the_html_export_shows_every_figure(notebook: nbformat.NotebookNode) -> 
     assert figures > 0
     html, _resources = nbconvert.HTMLExporter().from_notebook_node(notebook)
     assert len(IMAGE.findall(html)) == figures
+
+
+# --- `jupyter nbconvert --execute`, then `--to html`: widget state saved --------------------
+
+PAGE_WIDGET = "PageWidget"
+
+
+def execute_as_nbconvert(path: Path) -> nbformat.NotebookNode:
+    """Execute a chapter as `jupyter nbconvert --execute` does: its ExecutePreprocessor,
+    which stores the widget state in the notebook's metadata by default."""
+    from nbconvert.preprocessors import ExecutePreprocessor  # noqa: PLC0415
+
+    notebook = nbformat.read(path, as_version=4)
+    preprocessor = ExecutePreprocessor(timeout=600, kernel_name="python3")
+    assert preprocessor.store_widget_state, "nbconvert's default"
+    preprocessor.preprocess(notebook, {"metadata": {"path": str(path.parent)}})
+    return notebook
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda path: path.name)
+def test_executed_by_nbconvert_every_figure_shows_and_the_state_can_play(
+    path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.delenv("MWTURTLE_STATIC_PNG", raising=False)  # as a user's shell has it
+    monkeypatch.delenv("VSCODE_PID", raising=False)
+    notebook = execute_as_nbconvert(path)
+    figures = sum(is_figure_cell(cell) for cell in notebook.cells)
+    state = notebook.metadata["widgets"]["application/vnd.jupyter.widget-state+json"]["state"]
+    players = [model for model in state.values() if model["state"].get("_view_name") == "AnyView"]
+    logo_figures = sum(
+        is_figure_cell(cell) and cell["source"].startswith("%%logo") for cell in notebook.cells
+    )
+    assert len(players) == logo_figures
+    for model in players:
+        # The player has what it needs to play from the saved state alone: the recording.
+        paths = [buffer["path"] for buffer in model.get("buffers", [])]
+        assert ["snapshot"] in paths
+    html, _resources = nbconvert.HTMLExporter().from_notebook_node(notebook)
+    assert len(IMAGE.findall(html)) == figures, "one <img> per figure, widget state or not"
