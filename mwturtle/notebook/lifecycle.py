@@ -72,8 +72,10 @@ def execution_cell(shell: Any, info: Any = None) -> tuple[str | None, list[str]]
     metadata = metadata if isinstance(metadata, dict) else {}
     cell_id = getattr(info, "cell_id", None) or metadata.get("cellId")
     deleted = metadata.get("deletedCells") or []
-    return (cell_id if isinstance(cell_id, str) else None,
-            [cell for cell in deleted if isinstance(cell, str)])
+    return (
+        cell_id if isinstance(cell_id, str) else None,
+        [cell for cell in deleted if isinstance(cell, str)],
+    )
 
 
 def watch_cells(shell: Any) -> Callable[[Any], None]:

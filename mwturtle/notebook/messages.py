@@ -26,7 +26,7 @@ ERRORS_SENT = 5  # the latest process errors go with each chunk, for the status 
 VIEW_STATES = ("opened", "closed")
 
 
-class BadMessage(ValueError):
+class MessageError(ValueError):
     """A message from the browser that the kernel cannot act on; its text is the answer."""
 
 
@@ -35,15 +35,15 @@ def _whole(content: dict[str, Any], key: str, default: int = 0) -> int:
     if value is None:
         return default
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise BadMessage(f"{key} must be a whole number, not {value!r}")
+        raise MessageError(f"{key} must be a whole number, not {value!r}")
     if value != int(value) or value < 0:
-        raise BadMessage(f"{key} must be a whole number from 0 up, not {value!r}")
+        raise MessageError(f"{key} must be a whole number from 0 up, not {value!r}")
     return int(value)
 
 
 def _number(value: Any, what: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise BadMessage(f"{what} must be a finite number, not {value!r}")
+        raise MessageError(f"{what} must be a finite number, not {value!r}")
     return float(value)
 
 
@@ -74,14 +74,14 @@ class ViewChange:
 
 
 def parse(content: Any, default_page: str) -> Request | InitialChange | ViewChange:
-    """Give what a browser message asks for; raises BadMessage with the answer's text."""
+    """Give what a browser message asks for; raises MessageError with the answer's text."""
     if not isinstance(content, dict):
-        raise BadMessage(f"a message must be a JSON object, not {type(content).__name__}")
+        raise MessageError(f"a message must be a JSON object, not {type(content).__name__}")
     kind = content.get("type")
     if kind == "request":
         page = content.get("page") or default_page
         if not isinstance(page, str):
-            raise BadMessage(f"page must be a page name, not {page!r}")
+            raise MessageError(f"page must be a page name, not {page!r}")
         generation = content.get("generation")
         if generation is not None:
             generation = _whole(content, "generation")
@@ -94,14 +94,14 @@ def parse(content: Any, default_page: str) -> Request | InitialChange | ViewChan
     if kind == "initial":
         turtle = content.get("turtle")
         if not isinstance(turtle, str) or not turtle:
-            raise BadMessage(f"turtle must be a turtle's name, not {turtle!r}")
+            raise MessageError(f"turtle must be a turtle's name, not {turtle!r}")
         velocity = content.get("velocity")
         mass = content.get("mass")
         if velocity is None and mass is None:
-            raise BadMessage("an initial change gives a velocity or a mass")
+            raise MessageError("an initial change gives a velocity or a mass")
         if velocity is not None:
             if not isinstance(velocity, list | tuple) or len(velocity) != 2:
-                raise BadMessage(f"velocity must be [vx vy], not {velocity!r}")
+                raise MessageError(f"velocity must be [vx vy], not {velocity!r}")
             velocity = (_number(velocity[0], "vx"), _number(velocity[1], "vy"))
         return InitialChange(
             turtle=turtle,
@@ -111,15 +111,19 @@ def parse(content: Any, default_page: str) -> Request | InitialChange | ViewChan
     if kind == "view":
         state = content.get("state")
         if state not in VIEW_STATES:
-            raise BadMessage(f"a view is opened or closed, not {state!r}")
+            raise MessageError(f"a view is opened or closed, not {state!r}")
         return ViewChange(opened=state == "opened")
-    raise BadMessage(f"unknown message type {kind!r}")
+    raise MessageError(f"unknown message type {kind!r}")
 
 
 def error_message(text: str, page: str, about: Any) -> dict[str, Any]:
     """Give the answer to a message the kernel could not act on."""
-    return {"type": "error", "page": page, "about": about if isinstance(about, str) else None,
-            "message": text}
+    return {
+        "type": "error",
+        "page": page,
+        "about": about if isinstance(about, str) else None,
+        "message": text,
+    }
 
 
 class ProjectLink:

@@ -33,8 +33,8 @@ from .assets import js_bundle
 from .frontends import options
 from .lifecycle import on_screen
 from .messages import (
-    BadMessage,
     InitialChange,
+    MessageError,
     ProjectLink,
     Request,
     ViewChange,
@@ -200,9 +200,7 @@ class PageWidget(anywidget.AnyWidget):
 
     def png(self) -> bytes:
         """Give a PNG of the page as its cell left it, from the observer chosen now."""
-        return render_png(
-            self.recording, None, self.observer, width=self.width, height=self.height
-        )
+        return render_png(self.recording, None, self.observer, width=self.width, height=self.height)
 
     def __repr__(self) -> str:
         first = self._summary.splitlines()[0]
@@ -255,20 +253,21 @@ class PageWidget(anywidget.AnyWidget):
             else:
                 page = message.page
                 self._answer(message)
-        except BadMessage as error:
+        except MessageError as error:
             self.send(error_message(str(error), page, about))
-        except Exception as error:  # noqa: BLE001 - the view waits for an answer: give one
-            self.send(error_message(f"internal error: {type(error).__name__}: {error}", page, about))
+        except Exception as error:  # the view waits for an answer: a failure is one too
+            text = f"internal error: {type(error).__name__}: {error}"
+            self.send(error_message(text, page, about))
 
     def _answer(self, request: Request) -> None:
         world = self.project.world
         if world is not self._world:
-            raise BadMessage(
+            raise MessageError(
                 "the project was reset or recomputed since this view was made: "
                 "it shows the run its cell left (run the cell again to see the new one)"
             )
         if request.page not in world.pages:
-            raise BadMessage(f"there is no page named {request.page}")
+            raise MessageError(f"there is no page named {request.page}")
         output = ""
         if request.advance:
             output = self.link.advance(request.page, request.from_tick, request.advance)
@@ -301,14 +300,14 @@ class PageWidget(anywidget.AnyWidget):
         """A slider moved: recompute the run; this widget shows the new one."""
         page_name = self.page
         if self.project.world is not self._world or self.project.world.page.name != page_name:
-            raise BadMessage("the sliders change the project's current page as its cell left it")
+            raise MessageError("the sliders change the project's current page as its cell left it")
         world = self.project.world
         problem = self.link.recompute(page_name, change)
         shown = self.project.world.pages.get(page_name)
         if self.project.world is not world and shown is not None:
             self._take_snapshot(shown)
         if problem is not None:
-            raise BadMessage(problem.describe())
+            raise MessageError(problem.describe())
 
     def _page_switched(self, _change: Any = None) -> None:
         """The view's page selector chose another page: offer that page's turtles."""
@@ -325,4 +324,3 @@ class PageWidget(anywidget.AnyWidget):
 def view(project: Project, **options_: Any) -> PageWidget:
     """Give the widget of a project's current page (options as for `PageWidget`)."""
     return PageWidget(project, **options_)
-

@@ -44,8 +44,14 @@ def kernel() -> Iterator[Any]:
 def execute(client: Any, code: str, cell_id: str | None = None) -> str:
     """Run code as a front end does (with the cell's id in the metadata); give its stdout
     and stderr."""
-    content = {"code": code, "silent": False, "store_history": True, "user_expressions": {},
-               "allow_stdin": False, "stop_on_error": True}
+    content = {
+        "code": code,
+        "silent": False,
+        "store_history": True,
+        "user_expressions": {},
+        "allow_stdin": False,
+        "stop_on_error": True,
+    }
     metadata = {"cellId": cell_id, "deletedCells": []} if cell_id else {}
     message = client.session.msg("execute_request", content, metadata=metadata)
     client.shell_channel.send(message)

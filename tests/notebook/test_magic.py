@@ -11,8 +11,10 @@ import pytest
 from IPython.core.error import UsageError
 from IPython.core.interactiveshell import InteractiveShell
 from IPython.utils.capture import capture_output
+from ipywidgets.widgets.widget import _instances
 
 from mwturtle.errors import LogoError
+from mwturtle.notebook.lifecycle import on_screen
 from mwturtle.notebook.magic import LogoMagics, error_message, register, split_options
 
 E1 = """newturtle "black
@@ -65,10 +67,6 @@ def test_a_cell_runs_then_ticks_then_shows_the_page(shell: InteractiveShell) -> 
 def test_running_a_cell_again_closes_the_widgets_it_showed(
     shell: InteractiveShell, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    from ipywidgets.widgets.widget import _instances
-
-    from mwturtle.notebook.lifecycle import on_screen
-
     def run_as_cell(cell_id: str, deleted: tuple[str, ...] = ()) -> None:
         # What JupyterLab sends with an execution: the cell's id and the deleted cells.
         metadata = {"cellId": cell_id, "deletedCells": list(deleted)}

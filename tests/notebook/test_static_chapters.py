@@ -1,5 +1,5 @@
-"""Chapters as GitHub and nbconvert show them: committed with outputs, without widget state,
-so every page widget's output falls back to its PNG."""
+"""Chapters as GitHub and nbconvert show them: committed with outputs, without widget state;
+every figure is its static output (PNG, <img>, summary) followed by the widget view."""
 
 from __future__ import annotations
 
@@ -26,10 +26,14 @@ def widget_outputs(notebook: dict) -> list[dict]:
 def test_the_tour_has_outputs_and_no_widget_state() -> None:
     notebook = json.loads(TOUR.read_text(encoding="utf-8"))
     assert "widgets" not in notebook["metadata"]
-    outputs = widget_outputs(notebook)
-    assert len(outputs) == 4
-    for output in outputs:
-        assert {"image/png", "text/plain"} <= set(output["data"])
+    assert len(widget_outputs(notebook)) == 4
+    for cell in notebook["cells"]:
+        outputs = cell.get("outputs", [])
+        for before, output in zip(outputs, outputs[1:], strict=False):
+            if WIDGET in output.get("data", {}):
+                assert set(output["data"]) == {WIDGET, "text/plain"}
+                assert {"image/png", "text/html", "text/plain"} <= set(before["data"])
+                assert 'class="mwturtle-static"' in before["data"]["text/html"]
 
 
 def test_nbconvert_html_shows_the_pngs() -> None:

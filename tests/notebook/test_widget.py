@@ -9,6 +9,7 @@ import io
 
 import numpy as np
 import pytest
+from ipywidgets.widgets.widget import _instances
 from PIL import Image
 
 from mwturtle import Project
@@ -86,8 +87,6 @@ def test_the_widget_view_is_a_second_output_with_no_text() -> None:
 
 
 def test_the_widget_is_one_model_and_its_layout() -> None:
-    from ipywidgets.widgets.widget import _instances
-
     before = set(_instances)
     widget = PageWidget(e1(ticks=3))
     made = set(_instances) - before
