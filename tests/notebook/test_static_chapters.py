@@ -33,7 +33,7 @@ def test_the_tour_has_outputs_and_no_widget_state() -> None:
             if WIDGET in output.get("data", {}):
                 assert set(output["data"]) == {WIDGET, "text/plain"}
                 assert {"image/png", "text/html", "text/plain"} <= set(before["data"])
-                assert 'class="mwturtle-static"' in before["data"]["text/html"]
+                assert 'class="mwturtle-static"' in "".join(before["data"]["text/html"])
 
 
 def test_nbconvert_html_shows_the_pngs() -> None:
