@@ -6,8 +6,9 @@
 Each notebook is executed top to bottom in a new kernel (in notebooks/, as nbval runs it)
 and written back with its outputs: the PNG and text summary of every `%%logo` cell, the
 plots, the printed numbers. What would only make diffs noisy or pages heavy is left out:
-widget state (the live player needs a kernel anyway, and without the state GitHub and
-nbconvert show the PNG beside it), and execution timestamps. Cells tagged `skip-execution`
+widget state (each figure's static output already shows on GitHub and in nbconvert's
+HTML, and the state would carry every player's code and recording), and execution
+timestamps. Cells tagged `skip-execution`
 (the readers' exercise cells) are not run and keep no output.
 
 Then the picture of each notebook's cell tagged `cover` is written to

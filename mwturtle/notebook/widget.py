@@ -144,24 +144,36 @@ class PageWidget(anywidget.AnyWidget):
             observer_choice=numbers.index(wanted) if wanted in numbers else 0,
             observer_turtles=numbers,
             observer_labels=labels,
+            **self._snapshot_traits(shown),  # so the widget opens with all it shows
         )
         self._views = 0
-        self._take_snapshot(shown)
+        self._keep(shown)
         self.sent_messages = 0  # chunks sent, for the tests
         self.on_msg(self._on_message)
         self.observe(self._page_switched, "page")
 
-    def _take_snapshot(self, shown: Page) -> None:
-        """Hold what the page is now: the view's data, its summary and its PNG."""
+    def _snapshot_traits(self, shown: Page) -> dict[str, Any]:
+        """Give the traits that hold what the page is now, for the view."""
+        return {
+            "snapshot": shown.recording.to_bytes(0),
+            "shown_tick": shown.recording.last_tick,
+            "live": shown.scheduler.alive,
+            "initial": self._initial_values(shown),
+            "generation": self.link.generation,
+        }
+
+    def _keep(self, shown: Page) -> None:
+        """Hold what the page is now for Python: its world, summary and recording."""
         self._world = self.project.world
         self._recording: Recording | None = None
         self._summary = page_summary(shown, self._name_of(self.observer, shown))
+
+    def _take_snapshot(self, shown: Page) -> None:
+        """Hold what the page is now (after a recomputation): the view's data and ours."""
+        self._keep(shown)
         with self.hold_sync():
-            self.snapshot = shown.recording.to_bytes(0)
-            self.shown_tick = shown.recording.last_tick
-            self.live = shown.scheduler.alive
-            self.initial = self._initial_values(shown)
-            self.generation = self.link.generation
+            for name, value in self._snapshot_traits(shown).items():
+                setattr(self, name, value)
 
     def _initial_values(self, shown: Page) -> dict[str, dict[str, Any]]:
         if shown is not self.project.world.page:
