@@ -100,3 +100,26 @@ def test_saved_and_reopened_without_the_kernel_every_figure_shows(
         assert "Loading widget" not in visible
     finally:
         reopened.close()
+
+
+def test_an_untrusted_notebook_from_disk_shows_every_figure(browser: Any, server: Lab) -> None:
+    # The tour as committed: outputs, no widget state, signed by no one (so untrusted).
+    tour = Path(__file__).resolve().parents[2] / "notebooks" / "00-tour.ipynb"
+    name = "tour-from-disk.ipynb"
+    (server.root / name).write_text(tour.read_text(encoding="utf-8"), encoding="utf-8")
+    figures = sum(
+        "application/vnd.jupyter.widget-view+json" in output.get("data", {})
+        for cell in json.loads(tour.read_text(encoding="utf-8"))["cells"]
+        for output in cell.get("outputs", [])
+    )
+    page = browser.new_page(viewport={"width": 1280, "height": 1000})
+    try:
+        page.goto(server.url(name), wait_until="domcontentloaded")
+        page.wait_for_function("() => window.jupyterapp !== undefined", timeout=WAIT_MS)
+        page.wait_for_function(f"() => ({SHOWN})() === {figures}", timeout=WAIT_MS)
+        trusted = f"() => [...{NOTEBOOK}.content.widgets].some((cell) => cell.model.trusted)"
+        assert page.evaluate(trusted) is False
+        visible = page.evaluate("() => document.body.innerText")
+        assert "Error displaying widget" not in visible
+    finally:
+        page.close()
