@@ -187,8 +187,10 @@ def test_pip_install_without_extras_gives_the_widget_in_ipython(tmp_path: Path) 
     assert install.returncode == 0, install.stderr[-3000:]
     shown = run_logo_cell(python, tmp_path, clean_environment())
     assert shown["ok"] and shown["stderr"] == "", shown
-    (bundle,) = shown["outputs"]
-    assert WIDGET_VIEW in bundle and "image/png" in bundle and "text/plain" in bundle
+    # Two outputs (docs/notebook.md): the static picture, then the widget that hides it.
+    static, widget = shown["outputs"]
+    assert "image/png" in static and "text/plain" in static and WIDGET_VIEW not in static
+    assert WIDGET_VIEW in widget
     version = subprocess.run(
         [str(environment / "bin" / "mwturtle"), "--version"], capture_output=True, text=True,
         check=True,
