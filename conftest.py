@@ -11,6 +11,9 @@ from pathlib import Path
 
 import pytest
 
+# The figures' PNGs inside their HTML are not compared (see the file).
+SANITIZE = Path(__file__).with_name("notebooks") / "nbval-sanitize.cfg"
+
 
 def pytest_configure(config: pytest.Config) -> None:
     if not config.pluginmanager.hasplugin("nbval"):
@@ -19,6 +22,8 @@ def pytest_configure(config: pytest.Config) -> None:
     if not (option.nbval or option.nbval_lax):
         option.nbval = True
     option.nbval_current_env = True
+    if option.nbval_sanitize_with is None:
+        option.nbval_sanitize_with = str(SANITIZE)
 
 
 def pytest_ignore_collect(collection_path: Path, config: pytest.Config) -> bool | None:

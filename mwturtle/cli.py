@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 
 from . import __version__
@@ -126,10 +127,7 @@ def _run(arguments: argparse.Namespace, width: int, height: int) -> int:
             _write(arguments.svg, lambda: render_svg(recording, None, observer, **options))
         for kind, path in animations.items():
             if path:
-                _write(
-                    path,
-                    lambda kind=kind: render_animation(recording, observer, kind, **options),
-                )
+                _write(path, partial(render_animation, recording, observer, kind, **options))
         if arguments.html:
             from .notebook.export import render_html  # noqa: PLC0415 - only if asked
 

@@ -3,6 +3,7 @@ every figure is its static output (PNG, <img>, summary) followed by the widget v
 
 from __future__ import annotations
 
+import itertools
 import json
 from pathlib import Path
 
@@ -29,7 +30,7 @@ def test_the_tour_has_outputs_and_no_widget_state() -> None:
     assert len(widget_outputs(notebook)) == 4
     for cell in notebook["cells"]:
         outputs = cell.get("outputs", [])
-        for before, output in zip(outputs, outputs[1:], strict=False):
+        for before, output in itertools.pairwise(outputs):
             if WIDGET in output.get("data", {}):
                 assert set(output["data"]) == {WIDGET, "text/plain"}
                 assert {"image/png", "text/html", "text/plain"} <= set(before["data"])
