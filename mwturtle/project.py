@@ -66,29 +66,35 @@ class Project:
         up to its error it changed the project, so a recomputation does it again."""
         entry = LoggedRun(source, ticks, self.page.tick)
         self.log.append(entry)
-        self._hand_out_initial_values()
         interpreter = self.interpreter
         entry.failed_in = "source"
         try:
-            printed = interpreter.run(source)
-            # The state the cell left is the start of the ticks to come (and their trails).
-            self.page.record()
-            entry.failed_in = "ticks"
-            if ticks:
-                page = self.page
-                before = page.tick
-                try:
-                    self._run_ticks(ticks)
-                finally:
-                    entry.ticks_run = page.tick - before
-            entry.failed_in = None
+            # Guarded as a whole, so an interrupt anywhere in it is a "Stopped!" the log notes.
+            printed = interpreter.guarded(lambda: self._run_entry(entry))
         except LogoError as error:
             entry.interrupted = error.kind == "stopped"
             error.output = getattr(error, "output", "") + interpreter.take_output()  # type: ignore[attr-defined]
             raise
+        return printed + interpreter.take_output()
+
+    def _run_entry(self, entry: LoggedRun) -> str:
+        self._hand_out_initial_values()
+        try:
+            printed = self.interpreter.run(entry.source)
+            # The state the cell left is the start of the ticks to come (and their trails).
+            self.page.record()
+            entry.failed_in = "ticks"
+            if entry.ticks:
+                page = self.page
+                before = page.tick
+                try:
+                    self._run_ticks(entry.ticks)
+                finally:
+                    entry.ticks_run = page.tick - before
+            entry.failed_in = None
         finally:
             self.page.record()
-        return printed + interpreter.take_output()
+        return printed
 
     def _run_ticks(self, count: int) -> None:
         self.interpreter.execute(lambda: self.world.run_ticks(count))
@@ -204,6 +210,8 @@ class Project:
                 expected = entry.failed_in == "ticks" and page.tick == end
                 if tick_error is not None and not expected:
                     surprise = surprise or tick_error
+            if entry.interrupted:
+                self.world.stop_processes()  # as the interrupt did, after the ticks it let run
         finally:
             self.page.record()
             self.interpreter.take_output()

@@ -65,6 +65,9 @@ class PrimitiveInfo:
     name: str
     arity: Arity
     outputs: bool | None  # True: always, False: never (a command), None: it depends
+    # The inputs it runs in place as instructions (`repeat`: its second), if any; such a
+    # primitive also has a stepwise version (``S_<name>``) that generator mode yields.
+    runs: tuple[int, ...] | None = None
 
 
 class Environment:
@@ -150,6 +153,8 @@ class Compiler:
             # own list, which the scheduler swaps out and back in around each suspension.
             fb.emit("_saved = _RT.bindings")
             fb.emit("_mark = len(_saved)")
+            # A body that turns out not to wait must still be a generator.
+            fb.emit("if False: yield")
         elif uses_locals:
             # Listed on the runtime too, for `let`/`local` given lists built at run time.
             fb.emit("_saved = []")
@@ -200,9 +205,9 @@ class Compiler:
         """Gives a function of no inputs running the instructions; it gives back the value of
         the last instruction when that is an expression (so `run` can output it). With
         `commands`, every instruction must be a command (a process body: a value left over
-        is an error at its place); with `generator`, also a generator function that
-        suspends at `wait`."""
-        commands = commands or generator or toplevel
+        is an error at its place); with `generator`, a generator function that suspends at
+        `wait` (its value is the generator's return value)."""
+        commands = commands or toplevel
         context = Context("toplevel" if toplevel else "list", generator=generator)
         trees = treeify(tokens, self.environment.arity_of)
         function_name = "logo_list"
@@ -347,10 +352,17 @@ class Compiler:
 
     def call(self, fb: FunctionBuilder, context: Context, tree: n.Call) -> Expr:
         info = self.environment.primitive(tree.name)
-        suspends = info is None and context.generator and self.environment.may_wait(tree.name)
-        prefix = "P_" if info is not None else ("G_" if suspends else "U_")
+        # In generator mode a call that can wait yields the callee's generator to the
+        # process's trampoline (`runtime/trampoline.py`), which runs it and sends back its
+        # value: no C stack per Logo level. So do primitives that run lists in place.
+        if info is not None:
+            suspends = context.generator and info.runs is not None
+            prefix = "S_" if suspends else "P_"
+        else:
+            suspends = context.generator and self.environment.may_wait(tree.name)
+            prefix = "G_" if suspends else "U_"
         parts: list[str | Expr] = [
-            "(yield from " if suspends else "",
+            "(yield " if suspends else "",
             python_name(prefix, tree.name),
             "(",
         ]

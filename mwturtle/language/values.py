@@ -86,7 +86,9 @@ def format_value(value: Value, *, top: bool = True, brackets: bool = False) -> s
     if value.__class__ is int or value.__class__ is float:
         return format_number(value)
     if value.__class__ is tuple:
-        inner = " ".join(format_value(item, top=False) for item in value)
+        # A list, not a generator: the recursion then stays in Python frames, which use no C
+        # stack, so a list nested 100 000 deep is a clean "Stack overflow", never a crash.
+        inner = " ".join([format_value(item, top=False) for item in value])
         return inner if top and not brackets else f"[{inner}]"
     return str(value)
 
@@ -111,7 +113,11 @@ def equal(a: Value, b: Value) -> bool:
     if a.__class__ is tuple or b.__class__ is tuple:
         if a.__class__ is not tuple or b.__class__ is not tuple or len(a) != len(b):
             return False
-        return all(equal(x, y) for x, y in zip(a, b, strict=True))
+        # A loop, not all(...): a generator driven from C would take C stack at each level.
+        for x, y in zip(a, b, strict=True):  # noqa: SIM110
+            if not equal(x, y):
+                return False
+        return True
     return format_value(a).lower() == format_value(b).lower()
 
 

@@ -31,15 +31,22 @@ from ..language.reader import read, tokens_of_value
 from ..language.sourcemap import locate
 from ..language.treeify import Arity
 from ..language.values import Value, show_form
+from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
+from .interrupts import Interrupts
+from .listcache import ListCache, value_key
 from .primitives import Primitive, all_primitives
 from .primitives.control import repeat_count
 from .primitives.logic import truth
 from .primitives.math import OPERATOR_FUNCTIONS
 from .scheduler import wait_ticks
+from .trampoline import run_plainly
 from .variables import UNBOUND, Variables, make_local, restore
 
-# Logo recursion runs on Python frames; 10 000 nested Logo calls must work.
+# Plain Logo recursion runs on Python frames, which since 3.11 take no C stack: 10 000 nested
+# Logo calls must work. Set once, when the interpreter is first imported, never lowered (it
+# is the host's too, a Jupyter kernel's); docs/decisions.md, "Recursion".
 RECURSION_LIMIT = 40_000
+sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
 # Lists run from primitives (`run :x`) re-enter the Python interpreter through C and use the
 # C stack, so their nesting gets a tighter limit of its own.
 NESTED_RUN_LIMIT = 2_000
@@ -96,13 +103,14 @@ class Interpreter(Environment):
         self.main_bindings: list[tuple[str, Any]] = []
         self.bindings = self.main_bindings
         self.in_process = False
+        self.interrupts = Interrupts()
         # The world (pages, turtles, clock) when there is one: see `world.World`.
         self.world: Any = None
         self.on_output: Callable[[str], None] | None = None
         self._output: list[str] = []
         self._run_depth = 0
         self._primitive_info = {
-            name: PrimitiveInfo(entry.name, entry.arity, entry.outputs)
+            name: PrimitiveInfo(entry.name, entry.arity, entry.outputs, entry.runs)
             for name, entry in self.primitives.items()
         }
         self.namespace = self._new_namespace()
@@ -151,6 +159,10 @@ class Interpreter(Environment):
             function = entry.function
             if entry.needs_runtime:
                 function = functools.partial(function, self)
+            if entry.runs is not None:
+                # Stepwise: generator mode yields it to the trampoline; plain code drives it.
+                namespace[python_name("S_", name)] = function
+                function = run_plainly(self, function)
             namespace[python_name("P_", name)] = function
         return namespace
 
@@ -164,9 +176,11 @@ class Interpreter(Environment):
         for name in self.procedures:
             namespace[python_name("U_", name)] = self._compile_on_first_call(name)
             namespace[python_name("G_", name)] = self._compile_generator_on_first_call(name)
-        self._compiled_lists: dict[tuple, Callable[[], Any]] = {}
-        self._compiled_generators: dict[tuple, Callable[[], Any]] = {}
-        self._compiled_commands: dict[tuple, Callable[[], Any]] = {}
+        self._compiled_lists = ListCache()
+        self._compiled_generators = ListCache()  # process bodies
+        self._compiled_list_generators = ListCache()  # lists a primitive runs in a process
+        self._compiled_commands = ListCache()
+        self._lists_that_wait = ListCache()  # a list → whether it can reach wait
         self._waiting_procedures: frozenset[str] | None = None
 
     def _compile_on_first_call(self, name: str) -> Callable[..., Any]:
@@ -179,13 +193,15 @@ class Interpreter(Environment):
         return first_call
 
     def _compile_generator_on_first_call(self, name: str) -> Callable[..., Any]:
+        # A plain function giving the compiled generator: its caller yields that to the
+        # process's trampoline, as it would the generator of any later call.
         def first_call(*arguments: Any) -> Any:
             definition = self.procedures[name].definition
             function = self.compiler.compile_procedure(
                 name, definition.inputs, definition.body, generator=True
             )
             self.namespace[python_name("G_", name)] = function
-            return (yield from function(*arguments))
+            return function(*arguments)
 
         return first_call
 
@@ -198,16 +214,37 @@ class Interpreter(Environment):
         return name in self._waiting_procedures
 
     def list_may_wait(self, value: tuple) -> bool:
-        """Whether running this list can reach `wait`."""
-        names = _words_in(self._tokens_of(value))
-        return "wait" in names or any(self.may_wait(name) for name in names)
+        """Whether running this list can reach `wait` (known once per list and generation)."""
+        known = self._lists_that_wait.get(value)
+        if known is None:
+            known = self._calls_wait(self._calls_in_place(self._tokens_of(value)))
+            self._lists_that_wait.put(value, known)
+        return known
+
+    def _calls_in_place(
+        self, tokens: Any, local_names: frozenset[str] = frozenset()
+    ) -> frozenset[str]:
+        """The names a block calls in its own process (language/waiting.py)."""
+        return calls_in_place(tokens, self.arity_of, self._runs_of, local_names)
+
+    def _runs_of(self, name: str) -> tuple[int, ...] | None:
+        entry = self.primitives.get(name)
+        return None if entry is None else entry.runs
+
+    def _calls_wait(self, calls: frozenset[str]) -> bool:
+        # A list built at run time and run in place may hold `wait`: it counts as waiting.
+        return "wait" in calls or RUNS_A_BUILT_LIST in calls or any(map(self.may_wait, calls))
 
     def _find_waiting_procedures(self) -> frozenset[str]:
-        calls = {
-            name: _words_in(procedure.definition.body)
-            for name, procedure in self.procedures.items()
+        calls = {}
+        for name, procedure in self.procedures.items():
+            definition = procedure.definition
+            local_names = frozenset(definition.inputs)
+            calls[name] = self._calls_in_place(definition.body, local_names)
+        waiting = {
+            name for name, called in calls.items()
+            if "wait" in called or RUNS_A_BUILT_LIST in called
         }
-        waiting = {name for name, words in calls.items() if "wait" in words}
         changed = True
         while changed:
             changed = False
@@ -246,36 +283,46 @@ class Interpreter(Environment):
 
     def _tokens_of(self, value: tuple) -> list[n.Token]:
         """The tokens of a list: as written, when it was a literal, else read again."""
-        tokens = self.namespace["_list_sources"].get(value)
+        key = value_key(value)  # a list too deep to hash was never written as a literal
+        tokens = None if key is None else self.namespace["_list_sources"].get(key)
         return list(tokens) if tokens is not None else tokens_of_value(value)
 
     def list_position(self, value: tuple) -> tuple[int | None, int | None]:
         """Gives where a list was written (line, column of its first item), if it was."""
-        tokens = self.namespace["_list_sources"].get(value)
+        key = value_key(value)
+        tokens = None if key is None else self.namespace["_list_sources"].get(key)
         if tokens and tokens[0].line:
             return tokens[0].line, tokens[0].column
         return None, None
 
-    def _compiled(self, cache: dict, value: tuple, **mode: bool) -> Callable[[], Any]:
+    def _compiled(self, cache: ListCache, value: tuple, **mode: bool) -> Callable[[], Any]:
         """Gives a list's function from `cache`, compiling it (in `mode`) the first time."""
         function = cache.get(value)
         if function is None:
             function = self.compiler.compile_list(self._tokens_of(value), **mode)
-            cache[value] = function
+            cache.put(value, function)
         return function
 
     def compiled_list(self, value: tuple) -> Callable[[], Any]:
         """Gives the function that runs a list (compiled once per generation and value)."""
-        function = self._compiled_lists.get(value)  # the hot path, looked up inline
-        return function if function is not None else self._compiled(self._compiled_lists, value)
+        # The hot path: the same list object again (`ask :who [pos]`), looked up inline.
+        entry = self._compiled_lists.by_identity.get(id(value))
+        if entry is not None and entry[0] is value:
+            return entry[1]
+        return self._compiled(self._compiled_lists, value)
 
     def compiled_commands(self, value: tuple) -> Callable[[], Any]:
         """Gives the function that runs a list of commands, a process body (cached)."""
         return self._compiled(self._compiled_commands, value, commands=True)
 
     def compiled_generator(self, value: tuple) -> Callable[[], Any]:
-        """Gives the generator function that runs a list in a process, suspending at wait."""
-        return self._compiled(self._compiled_generators, value, generator=True)
+        """Gives the generator function of a process body (commands), suspending at wait."""
+        return self._compiled(self._compiled_generators, value, generator=True, commands=True)
+
+    def compiled_list_generator(self, value: tuple) -> Callable[[], Any]:
+        """Gives the generator function of a list a primitive runs in a process (`run`,
+        `ask`...): it may wait, and its return value is the list's value."""
+        return self._compiled(self._compiled_list_generators, value, generator=True)
 
     def run_list(self, value: tuple) -> Any:
         """Runs a list of instructions and gives back its value (None if it has none)."""
@@ -334,36 +381,51 @@ class Interpreter(Environment):
         """
         self._output.clear()
         try:
-            tokens = read(source)
-            definitions, instructions, definition_error = split_definitions(tokens)
-            for definition in definitions:
-                self.define(definition, start_generation=False)
-            if definitions:
-                self._new_generation()
-            if definition_error is not None:
-                raise definition_error
-            # Compiled inside `execute`, so that even a failure to compile is a LogoError.
-            self.execute(lambda: self.compiler.compile_list(instructions, toplevel=True)())  # noqa: PLW0108
+            # Reading is guarded too: an interrupt while a long cell is read is "Stopped!".
+            self.execute(lambda: self._run_source(source))
         except LogoError as error:
             error.output = self.take_output()  # type: ignore[attr-defined]
             raise
         return self.take_output()
 
+    def _run_source(self, source: str) -> None:
+        tokens = read(source)
+        definitions, instructions, definition_error = split_definitions(tokens)
+        for definition in definitions:
+            self.define(definition, start_generation=False)
+        if definitions:
+            self._new_generation()
+        if definition_error is not None:
+            raise definition_error
+        self.check_result(self.compiler.compile_list(instructions, toplevel=True)())
+
     def execute(self, function: Callable[[], Any]) -> Any:
         """Calls a function that runs Logo code, turning every failure into a located
         LogoError and leaving the project usable."""
-        previous_limit = sys.getrecursionlimit()
-        sys.setrecursionlimit(max(previous_limit, RECURSION_LIMIT))
-        try:
-            result = function()
-            self.check_result(result)
-            return result
-        except BaseException as failure:
-            raise self.as_logo_error(failure) from None
-        finally:
-            self._run_depth = 0
-            self.local_frames.clear()
-            sys.setrecursionlimit(previous_limit)
+        result = self.guarded(function)
+        self.check_result(result)
+        return result
+
+    def guarded(self, function: Callable[[], Any]) -> Any:
+        """Calls `function`, turning every failure into a located LogoError: the one place
+        where an interrupt (Ctrl-C, a kernel interrupt) is taken. It is "Stopped!", and it
+        stops every process, each putting back the variables it bound. Nested calls leave
+        it to the outermost."""
+        interrupts = self.interrupts
+        with interrupts.watching():
+            try:
+                return function()
+            except BaseException as failure:
+                with interrupts.held():
+                    error = self.as_logo_error(failure)
+                    if interrupts.take_pending() and error.kind != "stopped":
+                        error = LogoError("stopped")  # it came while the error was made
+                    if error.kind == "stopped" and self.world is not None:
+                        self.world.stop_processes()
+                raise error from None
+            finally:
+                self._run_depth = 0
+                self.local_frames.clear()
 
     def as_logo_error(self, failure: BaseException) -> LogoError:
         """Gives the located LogoError for any failure of running Logo code: a Logo error as
@@ -406,12 +468,3 @@ def _procedure_key(name: str) -> str:
     return python_name("U_", name)
 
 
-def _words_in(tokens: Any) -> set[str]:
-    """The bare words of a token run, lists included: the names it may call."""
-    words: set[str] = set()
-    for token in tokens:
-        if isinstance(token, n.Word):
-            words.add(token.name)
-        elif isinstance(token, n.ListLiteral):
-            words |= _words_in(token.items)
-    return words

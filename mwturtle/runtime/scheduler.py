@@ -5,23 +5,27 @@ launch order, until it yields: at the end of each pass of a `forever` body, or a
 The same program therefore always makes the same moves.
 
 A process body that cannot reach `wait` is a plain function, called once per tick. One that
-can is a generator (compiled in generator mode) that yields the ticks it wants to sleep.
+can is a generator (compiled in generator mode) run by the process's `Trampoline`, which
+keeps the process's Logo calls on a list and gives the ticks it wants to sleep.
 Variables are shallow-bound, so a process suspended inside a procedure takes its bindings
 out of the shared table while others run (`variables.swap_out`), and puts them back when resumed.
+A process that ends or is stopped puts back what it still binds (`variables.restore`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import LogoError
 from ..language.values import Value
+from .listcache import value_key
 from .primitives import doesnt_like
 from .primitives.logic import truth
 from .primitives.math import number
-from .variables import swap_in, swap_out
+from .trampoline import Trampoline
+from .variables import restore, swap_in, swap_out
 
 TICKS_PER_TENTH = 6  # 60 ticks per second of simulated time; `wait 1` is a tenth
 
@@ -42,7 +46,7 @@ class Process:
     body: tuple
     owner: Any
     step_plain: Callable[[], Any] | None = None
-    generator: Iterator[int] | None = None
+    trampoline: Trampoline | None = None
     condition: tuple | None = None  # a `when` process's condition list
     wake_tick: int = 0
     generation: int = 0  # the interpreter's generation its plain body was compiled in
@@ -71,6 +75,7 @@ class Scheduler:
         self.runtime = runtime
         self.processes: list[Process] = []
         self.errors: list[ProcessError] = []
+        self.running: Process | None = None
 
     @property
     def alive(self) -> bool:
@@ -97,9 +102,10 @@ class Scheduler:
         elif kind == "when":
             assert condition is not None
             process.condition = condition
-            process.generator = _when(runtime, condition, body)
+            process.trampoline = Trampoline(runtime).start(_when(runtime, condition, body))
         else:
-            process.generator = _body_loop(runtime, kind, body, waits, period)
+            trampoline = Trampoline(runtime)
+            process.trampoline = trampoline.start(_body_loop(trampoline, kind, body, waits, period))
         self.processes.append(process)
         return process
 
@@ -114,14 +120,19 @@ class Scheduler:
     def _run(self, process: Process, tick: int) -> None:
         runtime = self.runtime
         world = runtime.world
+        held = runtime.interrupts.held
         previous_owner = world.current_owner()
-        world.set_current_owner(process.owner)
-        runtime.bindings = process.bindings
-        if process.suspended_values:
-            swap_in(runtime.variables, process.bindings, process.suspended_values)
-            process.suspended_values = []
-        runtime.in_process = True
         try:
+            # An interrupt that comes while the bindings go in is raised at the end of the
+            # section, inside this `try`: the `finally` then puts them back out.
+            with held():
+                world.set_current_owner(process.owner)
+                runtime.bindings = process.bindings
+                if process.suspended_values:
+                    swap_in(runtime.variables, process.bindings, process.suspended_values)
+                    process.suspended_values = []
+                runtime.in_process = True
+                self.running = process
             if process.step_plain is not None:
                 if process.generation != runtime.generation:
                     # Procedures were defined since: compile the body again (new arities).
@@ -130,36 +141,63 @@ class Scheduler:
                 runtime.check_result(process.step_plain())
                 process.wake_tick = tick + 1
             else:
-                assert process.generator is not None
-                process.wake_tick = tick + max(1, next(process.generator))
-        except StopIteration:
-            process.alive = False
+                assert process.trampoline is not None
+                sleep = process.trampoline.resume()
+                if sleep is None:
+                    process.alive = False
+                else:
+                    process.wake_tick = tick + max(1, sleep)
         except BaseException as failure:
             process.alive = False
-            process.bindings.clear()
-            error = runtime.as_logo_error(failure)
-            if error.kind == "stopped":
-                raise error from None
-            if not getattr(error, "stop_signal", False):
-                owner_name = getattr(process.owner, "name", "") or "page"
-                report = ProcessError(owner_name, tick, error)
-                self.errors.append(report)
-                runtime.write(report.describe() + "\n")
+            if isinstance(failure, KeyboardInterrupt):
+                raise  # the interpreter stops everything (Interpreter.guarded)
+            self._report(process, tick, runtime.as_logo_error(failure))
         finally:
-            runtime.in_process = False
-            if process.alive:
-                process.owner = world.current_owner()
-            if process.bindings:
-                process.suspended_values = swap_out(runtime.variables, process.bindings)
-            runtime.bindings = runtime.main_bindings
-            world.set_current_owner(previous_owner)
+            with held():
+                runtime.in_process = False
+                self.running = None
+                if process.alive:
+                    process.owner = world.current_owner()
+                    if process.bindings:
+                        process.suspended_values = swap_out(runtime.variables, process.bindings)
+                else:
+                    self._forget(process)
+                runtime.bindings = runtime.main_bindings
+                world.set_current_owner(previous_owner)
+
+    def _report(self, process: Process, tick: int, error: LogoError) -> None:
+        """A process ended by an error: the error is noted and printed (a quiet `stop` is
+        not an error; "Stopped!" stops more than the process, so it goes on up)."""
+        if error.kind == "stopped":
+            raise error from None
+        if not getattr(error, "stop_signal", False):
+            owner_name = getattr(process.owner, "name", "") or "page"
+            report = ProcessError(owner_name, tick, error)
+            self.errors.append(report)
+            self.runtime.write(report.describe() + "\n")
+
+    def _forget(self, process: Process) -> None:
+        """A process that ended or was stopped: puts back what it still binds (all of it
+        when it is running; a suspended one has taken its bindings out already), then
+        closes its calls, innermost first."""
+        process.alive = False
+        if process is self.running:
+            return  # `stopall` from inside the process: forgotten once it yields
+        with self.runtime.interrupts.held():
+            if not process.suspended_values:
+                restore(self.runtime.variables, process.bindings)
+            process.bindings.clear()
+            process.suspended_values = []
+            if process.trampoline is not None:
+                process.trampoline.close()
+                process.trampoline = None
 
     def cancel(self, body: Value) -> int:
         """Stops the processes running this list (or, for `when`, with this condition)."""
         stopped = 0
         for process in self.processes:
-            if process.alive and body in (process.body, process.condition):
-                process.alive = False
+            if process.alive and _same_list(body, process.body, process.condition):
+                self._forget(process)
                 stopped += 1
         return stopped
 
@@ -167,42 +205,45 @@ class Scheduler:
         """Stops the processes of one turtle (it is being removed)."""
         for process in self.processes:
             if process.owner is owner:
-                process.alive = False
+                self._forget(process)
 
     def stop_all(self) -> None:
         """Stops every process."""
         for process in self.processes:
-            process.alive = False
-        self.processes.clear()
+            self._forget(process)
+        self.processes = [process for process in self.processes if process is self.running]
 
 
-def _body_loop(runtime: Any, kind: str, body: tuple, waits: bool, period: int) -> Iterator[int]:
-    """The generator of a launch/every/forever process: run the body, sleep, again. The
-    body's code is looked up each time (a cached lookup), so redefinitions take effect."""
+def _same_list(body: Value, *lists: tuple | None) -> bool:
+    """Whether `body` is one of the lists: compared only when shallow enough to compare in
+    C safely (a deep list matches only itself)."""
+    if any(body is candidate for candidate in lists):
+        return True
+    return type(body) is tuple and value_key(body) is not None and body in lists
+
+
+def _body_loop(
+    trampoline: Trampoline, kind: str, body: tuple, waits: bool, period: int
+) -> Generator[Any, Any, None]:
+    """The bottom of a launch/every/forever process's stack: run the body, sleep, again.
+    The body's code is looked up each time (a cached lookup), so redefinitions take effect."""
+    runtime = trampoline.runtime
     while True:
-        waited = False
+        sleeps = trampoline.sleeps
         if waits:
-            pass_through = runtime.compiled_generator(body)()
-            try:
-                sleep = next(pass_through)
-                while True:
-                    waited = True
-                    yield sleep
-                    sleep = next(pass_through)
-            except StopIteration as finished:
-                result = finished.value
+            result = yield runtime.compiled_generator(body)()
         else:
             result = runtime.compiled_commands(body)()
         runtime.check_result(result)
         if kind == "launch":
             return
-        # A forever pass that waited has yielded already: the next pass starts as it wakes,
+        # A forever pass that waited has slept already: the next pass starts as it wakes,
         # so `forever [fd 10 wait 1]` moves every 6 ticks, not 7.
-        if kind == "every" or not waited:
+        if kind == "every" or trampoline.sleeps == sleeps:
             yield period
 
 
-def _when(runtime: Any, condition: tuple, body: tuple) -> Iterator[int]:
+def _when(runtime: Any, condition: tuple, body: tuple) -> Generator[Any, Any, None]:
     """A `when` process: each tick test the condition; run the body each time it turns
     from false to true (so a lasting condition fires once, not every tick)."""
     was_true = False
@@ -215,6 +256,9 @@ def _when(runtime: Any, condition: tuple, body: tuple) -> Iterator[int]:
             line, column = runtime.list_position(condition)
             raise error.locate(line, column, None) from None
         if now_true and not was_true:
-            runtime.check_result(runtime.compiled_commands(body)())
+            if runtime.list_may_wait(body):
+                runtime.check_result((yield runtime.compiled_generator(body)()))
+            else:
+                runtime.check_result(runtime.compiled_commands(body)())
         was_true = now_true
         yield 1

@@ -39,6 +39,11 @@ class World:
         """Runs the current page's clock for `count` ticks."""
         self.page.run_ticks(count)
 
+    def stop_processes(self) -> None:
+        """Stops the processes of every page (an interrupt stops them all)."""
+        for page in self.pages.values():
+            page.scheduler.stop_all()
+
     def current_owner(self) -> Turtle | None:
         return self.page.current
 

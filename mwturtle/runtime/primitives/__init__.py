@@ -6,7 +6,7 @@ Each family module registers its primitives with `@primitive(...)` when imported
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Generator
 from dataclasses import dataclass
 from typing import Any
 
@@ -21,6 +21,12 @@ class Primitive:
 
     `outputs` is True for reporters, False for commands, None when it depends on the inputs
     (`run`, `ifelse`). A function with `needs_runtime` takes the interpreter first.
+
+    `runs` lists the inputs that are instructions the primitive runs in place (`-1`: every
+    input that is a list), as `repeat`'s second. Such a primitive is written once, as a
+    generator that yields each list to run and is sent back its value
+    (`result = yield instructions`): the runtime drives it plainly, or, in a process, on
+    the process's own stack, so the list may `wait` (`runtime/trampoline.py`).
     """
 
     name: str
@@ -29,7 +35,11 @@ class Primitive:
     function: Callable[..., Any]
     needs_runtime: bool = False
     doc: str = ""
+    runs: tuple[int, ...] | None = None
 
+
+# A stepwise primitive (`runs=`): yields each instruction list it runs, is sent its value.
+Steps = Generator[tuple, Any, Any]
 
 PRIMITIVES: dict[str, Primitive] = {}
 
@@ -39,6 +49,7 @@ def primitive(
     arity: tuple[int, int, int],
     outputs: bool | None = True,
     needs_runtime: bool = False,
+    runs: tuple[int, ...] | None = None,
     table: dict[str, Primitive] | None = None,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Registers a function as the primitive `names[0]`, the other names being aliases, in
@@ -53,6 +64,7 @@ def primitive(
             function=function,
             needs_runtime=needs_runtime,
             doc=(function.__doc__ or "").strip(),
+            runs=runs,
         )
         for name in names:
             target[name] = entry

@@ -1,7 +1,9 @@
 """Control: run, runresult, if, ifelse, repeat, while, until, output, stop, carefully.
 
 With literal lists the compiler writes these inline (language/forms.py); the functions here
-run when a list is only known at run time: they compile it then (cached by value).
+run when a list is only known at run time: they compile it then (cached by value). Those
+that run lists are stepwise (`runs=`): they yield each list and get its value back, so the
+same code runs plainly or in a process that waits (`runtime/trampoline.py`).
 """
 
 from __future__ import annotations
@@ -11,7 +13,7 @@ from typing import Any
 from ...errors import LogoError
 from ...language.compiler import OutputSignal, StopSignal
 from ...language.values import Value
-from . import doesnt_like, primitive
+from . import Steps, doesnt_like, primitive
 from .logic import truth
 from .math import number
 
@@ -30,45 +32,45 @@ def repeat_count(value: Value) -> int:
     return int(count)
 
 
-@primitive("run", arity=(1, 1, 1), outputs=None, needs_runtime=True)
-def run(runtime: Any, instructions: Value) -> Value | None:
+@primitive("run", arity=(1, 1, 1), outputs=None, needs_runtime=True, runs=(0,))
+def run(runtime: Any, instructions: Value) -> Steps:
     """run list: run the instructions; if they give a value, run outputs it."""
     if type(instructions) is not tuple:
         instructions = (instructions,)
-    return runtime.run_list(instructions)
+    return (yield instructions)
 
 
-@primitive("runresult", arity=(1, 1, 1), needs_runtime=True)
-def runresult(runtime: Any, instructions: Value) -> tuple:
+@primitive("runresult", arity=(1, 1, 1), needs_runtime=True, runs=(0,))
+def runresult(runtime: Any, instructions: Value) -> Steps:
     """runresult list: [] if the instructions give no value, else [value]."""
-    result = runtime.run_list(_body("runresult", instructions))
+    result = yield _body("runresult", instructions)
     return () if result is None else (result,)
 
 
-@primitive("if", arity=(2, 2, 2), outputs=None, needs_runtime=True)
-def if_(runtime: Any, condition: Value, instructions: Value) -> Value | None:
+@primitive("if", arity=(2, 2, 2), outputs=None, needs_runtime=True, runs=(1,))
+def if_(runtime: Any, condition: Value, instructions: Value) -> Steps:
     """if condition [instructions]: run the instructions when the condition is true."""
     if truth(condition, "if"):
-        return runtime.run_list(_body("if", instructions))
+        return (yield _body("if", instructions))
     return None
 
 
-@primitive("ifelse", arity=(3, 3, 3), outputs=None, needs_runtime=True)
-def ifelse(runtime: Any, condition: Value, when_true: Value, when_false: Value) -> Value | None:
+@primitive("ifelse", arity=(3, 3, 3), outputs=None, needs_runtime=True, runs=(1, 2))
+def ifelse(runtime: Any, condition: Value, when_true: Value, when_false: Value) -> Steps:
     """ifelse condition [a] [b]: run a when true, b when false; outputs what it outputs."""
     chosen = when_true if truth(condition, "ifelse") else when_false
-    return runtime.run_list(_body("ifelse", chosen))
+    return (yield _body("ifelse", chosen))
 
 
-@primitive("repeat", arity=(2, 2, 2), outputs=False, needs_runtime=True)
-def repeat(runtime: Any, times: Value, instructions: Value) -> None:
+@primitive("repeat", arity=(2, 2, 2), outputs=False, needs_runtime=True, runs=(1,))
+def repeat(runtime: Any, times: Value, instructions: Value) -> Steps:
     """repeat n [instructions]: run the instructions n times; repcount counts 1, 2, ..."""
-    block = runtime.compiled_list(_body("repeat", instructions))
+    block = _body("repeat", instructions)
     saved = runtime.repcount
     try:
         for counter in range(1, repeat_count(times) + 1):
             runtime.repcount = counter
-            runtime.check_result(block())
+            runtime.check_result((yield block))
     finally:
         runtime.repcount = saved
 
@@ -79,24 +81,22 @@ def repcount(runtime: Any) -> int:
     return runtime.repcount
 
 
-@primitive("while", arity=(2, 2, 2), outputs=False, needs_runtime=True)
-def while_(runtime: Any, condition: Value, instructions: Value) -> None:
+@primitive("while", arity=(2, 2, 2), outputs=False, needs_runtime=True, runs=(0, 1))
+def while_(runtime: Any, condition: Value, instructions: Value) -> Steps:
     """while [condition] [instructions]: run the instructions as long as the condition
     is true, testing it before each time."""
-    test = runtime.compiled_list(_body("while", condition))
-    block = runtime.compiled_list(_body("while", instructions))
-    while truth(test(), "while"):
-        runtime.check_result(block())
+    test, block = _body("while", condition), _body("while", instructions)
+    while truth((yield test), "while"):
+        runtime.check_result((yield block))
 
 
-@primitive("until", arity=(2, 2, 2), outputs=False, needs_runtime=True)
-def until(runtime: Any, condition: Value, instructions: Value) -> None:
+@primitive("until", arity=(2, 2, 2), outputs=False, needs_runtime=True, runs=(0, 1))
+def until(runtime: Any, condition: Value, instructions: Value) -> Steps:
     """until [condition] [instructions]: run the instructions until the condition is
     true, testing it before each time."""
-    test = runtime.compiled_list(_body("until", condition))
-    block = runtime.compiled_list(_body("until", instructions))
-    while not truth(test(), "until"):
-        runtime.check_result(block())
+    test, block = _body("until", condition), _body("until", instructions)
+    while not truth((yield test), "until"):
+        runtime.check_result((yield block))
 
 
 @primitive("output", "op", arity=(1, 1, 1), outputs=False)
@@ -111,15 +111,15 @@ def stop() -> None:
     raise StopSignal()
 
 
-@primitive("carefully", arity=(2, 2, 2), outputs=False, needs_runtime=True)
-def carefully(runtime: Any, attempt: Value, recovery: Value) -> None:
+@primitive("carefully", arity=(2, 2, 2), outputs=False, needs_runtime=True, runs=(0, 1))
+def carefully(runtime: Any, attempt: Value, recovery: Value) -> Steps:
     """carefully [instructions] [if-error]: run the instructions; if one fails, run
     if-error instead of stopping (errormessage tells what went wrong)."""
     try:
-        runtime.check_result(runtime.run_list(_body("carefully", attempt)))
+        runtime.check_result((yield _body("carefully", attempt)))
     except LogoError as error:
         runtime.last_error = error
-        runtime.check_result(runtime.run_list(_body("carefully", recovery)))
+        runtime.check_result((yield _body("carefully", recovery)))
 
 
 @primitive("errormessage", arity=(0, 0, 0), needs_runtime=True)

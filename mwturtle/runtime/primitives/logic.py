@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from ...language.values import FALSE, TRUE, Value, equal, logo_bool
-from . import doesnt_like, primitive
+from . import Steps, doesnt_like, primitive
 
 
 def truth(value: Any, name: str = "if") -> bool:
@@ -23,22 +23,22 @@ def truth(value: Any, name: str = "if") -> bool:
     raise doesnt_like(name, value)
 
 
-@primitive("and", arity=(0, 2, -1), needs_runtime=True)
-def and_(runtime: Any, *values: Value) -> str:
+@primitive("and", arity=(0, 2, -1), needs_runtime=True, runs=(-1,))
+def and_(runtime: Any, *values: Value) -> Steps:
     """and a b, (and a b c ...): true if every input is true. A list input is run only
     when the ones before it were true."""
     for value in values:
-        if not truth(runtime.run_list(value) if type(value) is tuple else value, "and"):
+        if not truth((yield value) if type(value) is tuple else value, "and"):
             return FALSE
     return TRUE
 
 
-@primitive("or", arity=(0, 2, -1), needs_runtime=True)
-def or_(runtime: Any, *values: Value) -> str:
+@primitive("or", arity=(0, 2, -1), needs_runtime=True, runs=(-1,))
+def or_(runtime: Any, *values: Value) -> Steps:
     """or a b, (or a b c ...): true if any input is true. A list input is run only when
     the ones before it were false."""
     for value in values:
-        if truth(runtime.run_list(value) if type(value) is tuple else value, "or"):
+        if truth((yield value) if type(value) is tuple else value, "or"):
             return TRUE
     return FALSE
 

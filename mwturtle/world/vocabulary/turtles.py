@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from ...language.values import Value
-from ...runtime.primitives import doesnt_like
+from ...runtime.primitives import Steps, doesnt_like
 from . import current_turtle, name_input, world_primitive
 
 
@@ -51,7 +51,7 @@ def talkto(runtime: Any, name: Value) -> None:
     world.set_current_owner(world.page.turtle(name_input("talkto", name)))
 
 
-def _ask_each(runtime: Any, names: Value, instructions: Value) -> list[Any]:
+def _ask_each(runtime: Any, names: Value, instructions: Value) -> Steps:
     if type(instructions) is not tuple:
         raise doesnt_like("ask", instructions)
     world = runtime.world
@@ -63,14 +63,14 @@ def _ask_each(runtime: Any, names: Value, instructions: Value) -> list[Any]:
     try:
         for target in targets:
             world.set_current_owner(target)
-            results.append(runtime.run_list(instructions))
+            results.append((yield instructions))
     finally:
         world.set_current_owner(previous)
     return results
 
 
-@world_primitive("ask", arity=(2, 2, 2), outputs=None)
-def ask(runtime: Any, names: Value, instructions: Value) -> Value | None:
+@world_primitive("ask", arity=(2, 2, 2), outputs=None, runs=(1,))
+def ask(runtime: Any, names: Value, instructions: Value) -> Steps:
     """ask "name [instructions], ask [t1 t2] [instructions]: those turtles run the
     instructions; ask "name [pos] outputs what they output (a list of outputs for a list)."""
     if type(names) is str and type(instructions) is tuple:
@@ -80,10 +80,10 @@ def ask(runtime: Any, names: Value, instructions: Value) -> Value | None:
         previous = page.current
         page.current = target
         try:
-            return runtime.run_list(instructions)
+            return (yield instructions)
         finally:
             page.current = previous
-    results = _ask_each(runtime, names, instructions)
+    results = yield from _ask_each(runtime, names, instructions)
     if type(names) is not tuple:
         return results[0]
     if all(result is None for result in results):
@@ -91,9 +91,9 @@ def ask(runtime: Any, names: Value, instructions: Value) -> Value | None:
     return tuple(results)
 
 
-@world_primitive("everyone", arity=(1, 1, 1), outputs=False)
-def everyone(runtime: Any, instructions: Value) -> None:
+@world_primitive("everyone", arity=(1, 1, 1), outputs=False, runs=(0,))
+def everyone(runtime: Any, instructions: Value) -> Steps:
     """everyone [instructions]: every turtle on the page runs the instructions in turn."""
     names = tuple(runtime.world.page.turtles)
-    for result in _ask_each(runtime, names, instructions):
+    for result in (yield from _ask_each(runtime, names, instructions)):
         runtime.check_result(result)
