@@ -24,6 +24,7 @@ MESSAGES: dict[str, str] = {
     "unexpected_infix": "not enough inputs to {name}",
     "divide_by_zero": "{name} can't divide by zero",
     "stack_overflow": "Stack overflow (too many procedure calls inside each other)",
+    "cant_pause": "wait can't pause here (in field, a when condition, or a list and/or run)",
     "output_outside": "Can only use {name} inside a procedure",
     "to_inside": "to must be the first word of a line",
     "to_without_end": "to {name} has no matching end",

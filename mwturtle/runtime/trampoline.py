@@ -79,13 +79,13 @@ class Trampoline:
                 self.sleeps += 1
                 return request
             if kind is tuple:
-                if runtime.list_may_wait(request):
-                    request = runtime.compiled_list_generator(request)()
-                else:
-                    try:
+                try:
+                    if not runtime.list_may_wait(request):
                         value = runtime.run_list(request)
-                    except BaseException as failure:
-                        error = failure
+                        continue
+                    request = runtime.compiled_list_generator(request)()
+                except BaseException as failure:  # thrown into the primitive that asked
+                    error = failure
                     continue
             if len(stack) >= MAX_DEPTH:
                 request.close()

@@ -133,7 +133,8 @@ class Dynamics:
         previous_owner = world.current_owner()
         runtime = self.runtime
         was_in_process = runtime.in_process
-        # `wait` in field would run the clock from inside a tick: it is refused, as in `ask`.
+        # `wait` in field would run the clock from inside a tick: it is refused (a process
+        # pauses at `wait` on its trampoline; field's code is plain).
         runtime.in_process = True
         try:
             evaluate = functools.partial(self._accelerations, page, bodies)

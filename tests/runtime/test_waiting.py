@@ -261,3 +261,15 @@ def test_a_process_stopped_from_inside_itself_puts_back_its_bindings() -> None:
         project.run("print :k")
     assert caught.value.kind == "no_value"
     assert not project.page.scheduler.alive
+
+
+def test_the_recursion_limit_is_set_once_and_runs_leave_it() -> None:
+    limit = sys.getrecursionlimit()
+    assert limit >= 40_000  # set when the interpreter was imported
+    project = Project()
+    project.run("to down :n\nif :n = 0 [output 0]\noutput 1 + down :n - 1\nend")
+    assert project.run("print down 30000") == "30000\n"
+    with pytest.raises(LogoError) as caught:
+        project.run("print down 50000")
+    assert (caught.value.kind, caught.value.line, caught.value.column) == ("stack_overflow", 3, 12)
+    assert sys.getrecursionlimit() == limit

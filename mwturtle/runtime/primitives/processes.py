@@ -70,9 +70,9 @@ def wait(runtime: Any, tenths: Value) -> None:
     the others go on; typed in a cell, the clock runs for that long."""
     ticks = wait_ticks(tenths)
     if runtime.in_process:
-        raise LogoError(
-            "custom", text="wait can't pause here (inside run, ask or a list built at run time)"
-        )
+        # A process pauses at `wait` in generator mode (the trampoline); plain code inside a
+        # process is code that must finish within the tick.
+        raise LogoError("cant_pause")
     _world(runtime, "wait").run_ticks(ticks)
 
 
