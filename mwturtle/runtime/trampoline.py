@@ -96,12 +96,18 @@ class Trampoline:
     def close(self) -> None:
         """Abandons the process: closes its generators, innermost first (their `finally`
         blocks run now, in order, not when the garbage collector gets to them)."""
+        # Their `finally` blocks put back what was current for the process (`repeat`'s count,
+        # `ask`'s turtle): what is current for whoever stopped it stays.
         runtime = self.runtime
+        world = runtime.world
         repcount = runtime.repcount
+        owner = None if world is None else world.current_owner()
         while self.stack:
             with contextlib.suppress(BaseException):  # the process is gone either way
                 self.stack.pop().close()
         runtime.repcount = repcount
+        if world is not None and world.current_owner() is not owner:
+            world.set_current_owner(owner)
 
 
 def run_plainly(runtime: Any, stepwise: Callable[..., Step]) -> Callable[..., Any]:

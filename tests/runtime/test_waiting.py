@@ -271,5 +271,13 @@ def test_the_recursion_limit_is_set_once_and_runs_leave_it() -> None:
     assert project.run("print down 30000") == "30000\n"
     with pytest.raises(LogoError) as caught:
         project.run("print down 50000")
-    assert (caught.value.kind, caught.value.line, caught.value.column) == ("stack_overflow", 3, 12)
+    # Located in `down`, at whichever of its instructions the limit was reached.
+    assert (caught.value.kind, caught.value.procedure) == ("stack_overflow", "down")
+    assert caught.value.line in (2, 3)
     assert sys.getrecursionlimit() == limit
+
+
+def test_stopping_a_process_inside_ask_keeps_the_cells_turtle() -> None:
+    project = Project()
+    project.run('newturtle "a newturtle "b\nlaunch [ask "a [wait 10]]', ticks=3)
+    assert project.run("talkto \"b stopall print who") == "b\n"
