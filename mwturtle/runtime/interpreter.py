@@ -422,6 +422,7 @@ class Interpreter(Environment):
                         error = LogoError("stopped")  # it came while the error was made
                     if error.kind == "stopped" and self.world is not None:
                         self.world.stop_processes()
+                        self.bindings, self.in_process = self.main_bindings, False
                 raise error from None
             finally:
                 self._run_depth = 0

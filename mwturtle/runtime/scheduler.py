@@ -207,6 +207,13 @@ class Scheduler:
             if process.owner is owner:
                 self._forget(process)
 
+    def stop_after_interrupt(self) -> None:
+        """An interrupt stops every process. One may have been cut short before its
+        bookkeeping began (its bindings still in the table): nothing is running any more,
+        so it puts them back like the others."""
+        self.running = None
+        self.stop_all()
+
     def stop_all(self) -> None:
         """Stops every process."""
         for process in self.processes:

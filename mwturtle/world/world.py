@@ -42,7 +42,7 @@ class World:
     def stop_processes(self) -> None:
         """Stops the processes of every page (an interrupt stops them all)."""
         for page in self.pages.values():
-            page.scheduler.stop_all()
+            page.scheduler.stop_after_interrupt()
 
     def current_owner(self) -> Turtle | None:
         return self.page.current
