@@ -41,7 +41,7 @@ class Interrupts:
         return pending
 
     def _handle(self, _signum: int, _frame: FrameType | None) -> None:
-        if self.holding:
+        if self.holding and self._watching:
             self.pending = True
             return
         raise KeyboardInterrupt
@@ -54,16 +54,22 @@ class _Watching:
     def __enter__(self) -> None:
         interrupts = self.interrupts
         interrupts._watching += 1
-        if interrupts._watching == 1 and threading.current_thread() is threading.main_thread():
-            interrupts._previous = signal.signal(signal.SIGINT, interrupts._handle)
+        if interrupts._watching == 1:
+            # A run starts clean, whatever an earlier one cut short.
+            interrupts.holding, interrupts.pending = 0, False
+            if threading.current_thread() is threading.main_thread():
+                previous = signal.signal(signal.SIGINT, interrupts._handle)
+                # A handler set from C reads as None: Python's own is put back then.
+                interrupts._previous = previous or signal.default_int_handler
 
     def __exit__(self, *_exc: object) -> None:
         interrupts = self.interrupts
         interrupts._watching -= 1
-        if interrupts._watching == 0 and interrupts._previous is not None:
-            signal.signal(signal.SIGINT, interrupts._previous)
-            interrupts._previous = None
-            interrupts.pending = False
+        if interrupts._watching == 0:
+            if interrupts._previous is not None:
+                signal.signal(signal.SIGINT, interrupts._previous)
+                interrupts._previous = None
+            interrupts.holding, interrupts.pending = 0, False
 
 
 class _Held:
@@ -80,6 +86,6 @@ class _Held:
         _traceback: TracebackType | None,
     ) -> None:
         interrupts = self.interrupts
-        interrupts.holding -= 1
+        interrupts.holding = max(0, interrupts.holding - 1)
         if not interrupts.holding and kind is None and interrupts.take_pending():
             raise KeyboardInterrupt
