@@ -67,30 +67,36 @@ class Project:
         up to its error it changed the project, so a recomputation does it again."""
         entry = LoggedRun(source, ticks, self.page.tick)
         self.log.append(entry)
-        self._hand_out_initial_values()
         interpreter = self.interpreter
         entry.failed_in = "source"
         try:
-            printed = interpreter.run(source)
-            # The state the cell left is the start of the ticks to come (and their trails).
-            self.page.record()
-            entry.failed_in = "ticks"
-            if ticks:
-                page = self.page
-                before = page.tick
-                try:
-                    self._run_ticks(ticks)
-                finally:
-                    entry.ticks_run = page.tick - before
-            entry.failed_in = None
-            self._merge_clock_runs()
+            # Guarded as a whole, so an interrupt anywhere in it is a "Stopped!" the log notes.
+            printed = interpreter.guarded(lambda: self._run_entry(entry))
         except LogoError as error:
             entry.interrupted = error.kind == "stopped"
             error.output = getattr(error, "output", "") + interpreter.take_output()  # type: ignore[attr-defined]
             raise
+        return printed + interpreter.take_output()
+
+    def _run_entry(self, entry: LoggedRun) -> str:
+        self._hand_out_initial_values()
+        try:
+            printed = self.interpreter.run(entry.source)
+            # The state the cell left is the start of the ticks to come (and their trails).
+            self.page.record()
+            entry.failed_in = "ticks"
+            if entry.ticks:
+                page = self.page
+                before = page.tick
+                try:
+                    self._run_ticks(entry.ticks)
+                finally:
+                    entry.ticks_run = page.tick - before
+            entry.failed_in = None
+            self._merge_clock_runs()
         finally:
             self.page.record()
-        return printed + interpreter.take_output()
+        return printed
 
     def _merge_clock_runs(self) -> None:
         """Makes the last two runs one when both only ran the clock, one after the other
@@ -224,6 +230,8 @@ class Project:
                 expected = entry.failed_in == "ticks" and page.tick == end
                 if tick_error is not None and not expected:
                     surprise = surprise or tick_error
+            if entry.interrupted:
+                self.world.stop_processes()  # as the interrupt did, after the ticks it let run
         finally:
             self.page.record()
             self.interpreter.take_output()

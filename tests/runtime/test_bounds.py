@@ -38,7 +38,8 @@ def test_ten_thousand_distinct_run_lists_leave_the_caches_at_their_bound() -> No
     project.run(f'repeat {DISTINCT} [make "k :k + 1 run (list "fd :k "repeat 1 [rt 90])]')
     assert project.run("print :k") == f"{DISTINCT + 20}\n"
     assert len(interpreter._compiled_lists) <= 2 * RECENT_LISTS
-    assert source_maps() <= maps_before + 2 * RECENT_LISTS
+    # the table by value (two halves) and the one by identity (one more half)
+    assert source_maps() <= maps_before + 3 * RECENT_LISTS
     assert len(interpreter.namespace["_list_sources"]) == sources_before
 
 
