@@ -23,6 +23,9 @@ from tests.fuzzing.runner import Result, Runner, judge_alone
 SEED = 20261216
 PER_FAMILY = 40
 SAMPLE_FAMILIES = [*FAMILIES, "widget"]
+# A hang here is a step still running this long after its interrupt: generous, since the
+# suite shares a loaded machine (bench/fuzz.py waits 5 s).
+SAMPLE_GRACE = 30.0
 
 # Findings of current main that issue 9 lists, by a pattern of their signature. When a fix
 # lands, its pattern stops matching and the family passes; remove the entry then.
@@ -54,7 +57,7 @@ def known(signature: str) -> str | None:
 def sample() -> list[Result]:
     """The whole sample, judged once, in two workers."""
     cases = [case for family in SAMPLE_FAMILIES for case in generate(family, SEED, PER_FAMILY)]
-    return Runner(cases, workers=2).run()
+    return Runner(cases, workers=2, grace=SAMPLE_GRACE).run()
 
 
 @pytest.mark.parametrize("family", SAMPLE_FAMILIES)

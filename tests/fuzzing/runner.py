@@ -4,10 +4,11 @@ end of the run.
 Each worker (forked from this process, the package already imported) judges a batch of
 cases one after another, telling the parent each step as it begins. The parent watches
 every worker: one that dies by a signal crashed on the case it was judging; one whose step
-goes on `seconds + HANG_GRACE` did not respond to the interrupt (the oracle raises
-KeyboardInterrupt after `seconds`), a hang. Python's faulthandler writes the worker's stack
-when it dies (SIGSEGV) or is asked to (SIGUSR1, before a hung worker is killed): that
-stack says where in the package it happened. The rest of the batch goes to a new worker.
+goes on `2 * seconds + grace` did not respond to the interrupt (the oracle raises
+KeyboardInterrupt after `seconds`, `2 * seconds` for a recomputation), a hang. Python's
+faulthandler writes the worker's stack when it dies (SIGSEGV) or is asked to (SIGUSR1,
+before a hung worker is killed): that stack says where in the package it happened. The
+rest of the batch goes to a new worker.
 
 A crash or hang is then run again alone; when it needs the cases before it, the shortest
 run of them that still crashes is found by bisection. `minimize` shrinks a reproducer while
@@ -150,7 +151,8 @@ class Lane:
 
     def check(self, now: float) -> None:
         """A step that goes on long after the interrupt is a hang."""
-        if self.current is None or now - self.since <= self.runner.seconds * 2 + HANG_GRACE:
+        limit = self.runner.seconds * 2 + self.runner.grace
+        if self.current is None or now - self.since <= limit:
             return
         with contextlib.suppress(ProcessLookupError):
             os.kill(self.process.pid, signal.SIGUSR1)  # faulthandler writes the stack
@@ -158,7 +160,8 @@ class Lane:
         self.process.kill()
         self.process.join()
         verdict = Verdict("finding", f"hang in {self.stage} @ {self._origin()}",
-                          f"no answer {HANG_GRACE:.0f} s after the interrupt, in {self.stage}")
+                          f"no answer {self.runner.grace:.0f} s after the interrupt, "
+                          f"in {self.stage}")
         self._fail_current(verdict)
 
     def stopped_worker(self) -> int:
@@ -203,9 +206,9 @@ class Runner:
     """Judges cases in `workers` processes; `progress` is called with the results so far."""
 
     def __init__(self, cases: Sequence[Case], *, workers: int = 2,
-                 seconds: float = RUN_SECONDS, batch: int = BATCH,
+                 seconds: float = RUN_SECONDS, grace: float = HANG_GRACE, batch: int = BATCH,
                  progress: Callable[[int], None] | None = None) -> None:
-        self.cases, self.seconds, self.progress = cases, seconds, progress
+        self.cases, self.seconds, self.grace, self.progress = cases, seconds, grace, progress
         self.results: dict[int, Result] = {}
         self.batches = deque(
             list(range(start, min(start + batch, len(cases))))
