@@ -226,7 +226,9 @@ def waiting(rng: random.Random) -> Case:
     ]
     source = "\n".join(['make "k 0 newturtle "t pd', recursion, *others, *launches])
     ticks = rng.choice([1, 2, 10, 60]) if depth > 500 else rng.choice([1, 10, 60, 200])
-    return Case("waiting", source, ticks=ticks)
+    if rng.random() < 0.1:
+        ticks = 100_000  # the interrupt comes while processes are suspended
+    return Case("waiting", source, ticks=ticks, extra={"inputs": ["n"]})
 
 
 # --- deep nesting -------------------------------------------------------------------------

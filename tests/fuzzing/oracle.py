@@ -154,6 +154,12 @@ def judge_program(case: Case, stage: Stage, seconds: float) -> Verdict:
             f"wrong output ({case.family})", f"printed {output!r}, not {case.expected!r}"
         )
     check_health(project, stage, seconds, recompute=status != "stopped")
+    for name in case.extra.get("inputs", ()):
+        # A procedure's input must not outlive its call, however the run ended.
+        _, output = run_cell(project, "health", f'print name? "{name}', 0, seconds)
+        if output != "false\n":
+            when = "after an interrupt" if status == "stopped" else f"after {status}"
+            raise Finding(f"an input left in the global table {when}", f":{name}: {output!r}")
     return Verdict(status)
 
 
