@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import sys
 import time
 from pathlib import Path
@@ -26,7 +27,7 @@ sys.path.insert(0, str(ROOT))
 from tests.fuzzing.generators import FAMILIES, mixed  # noqa: E402 -- needs the path above
 from tests.fuzzing.oracle import RUN_SECONDS  # noqa: E402
 from tests.fuzzing.report import format_report, groups_of, reduce_groups  # noqa: E402
-from tests.fuzzing.runner import Runner  # noqa: E402
+from tests.fuzzing.runner import Result, Runner  # noqa: E402
 
 ALL_FAMILIES = [*FAMILIES, "widget"]
 
@@ -44,14 +45,28 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--reduce-minutes", type=float, default=15.0,
                         help="time for confirming and minimizing, after the run")
     parser.add_argument("--out", type=Path, help="also write the report to this file")
+    parser.add_argument("--findings", type=Path, help="append each finding to this JSON-lines "
+                        "file as it is found")
     parser.add_argument("--json", type=Path, help="write the root causes and their whole "
                         "reproducers to this JSON file")
     arguments = parser.parse_args(argv)
 
+    # A background job starts with SIGINT ignored: Ctrl-C or kill -INT must stop the run.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     cases = mixed(arguments.seed, arguments.inputs, arguments.families)
     started = time.monotonic()
 
-    def progress(done: int) -> None:
+    judged: list[Result] = []
+
+    def progress(result: Result) -> None:
+        judged.append(result)
+        done = len(judged)
+        if result.verdict.status == "finding" and arguments.findings:
+            with arguments.findings.open("a", encoding="utf-8") as log:  # kept if killed
+                log.write(json.dumps({"signature": result.verdict.signature,
+                                      "family": result.case.family,
+                                      "source": result.case.source,
+                                      "ticks": result.case.ticks}, ensure_ascii=False) + "\n")
         if done % 1000 == 0 or done == len(cases):
             rate = done / max(time.monotonic() - started, 1e-9)
             print(f"\r{done}/{len(cases)} inputs, {rate:.0f}/s", end="", file=sys.stderr)

@@ -207,7 +207,7 @@ class Runner:
 
     def __init__(self, cases: Sequence[Case], *, workers: int = 2,
                  seconds: float = RUN_SECONDS, grace: float = HANG_GRACE, batch: int = BATCH,
-                 progress: Callable[[int], None] | None = None) -> None:
+                 progress: Callable[[Result], None] | None = None) -> None:
         self.cases, self.seconds, self.grace, self.progress = cases, seconds, grace, progress
         self.results: dict[int, Result] = {}
         self.batches = deque(
@@ -220,9 +220,9 @@ class Runner:
         return self.batches.popleft() if self.batches else []
 
     def record(self, index: int, verdict: Verdict, context: tuple[int, ...]) -> None:
-        self.results[index] = Result(index, self.cases[index], verdict, context)
+        result = self.results[index] = Result(index, self.cases[index], verdict, context)
         if self.progress is not None:
-            self.progress(len(self.results))
+            self.progress(result)
 
     def run(self) -> list[Result]:
         """Judges every case; on Ctrl-C, stops the workers and gives what was judged."""
