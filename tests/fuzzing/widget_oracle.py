@@ -32,7 +32,8 @@ def shape(content: Any, pages: Any) -> str:
         return "a message that is not an object"
     if content.get("type") != "request":
         return "a message of an unknown type"
-    if content.get("page") in (None, "") or content.get("page") in pages:
+    page = content.get("page")
+    if page in (None, "") or (isinstance(page, str) and page in pages):
         return "a request"
     return "a request for a page that does not exist"
 
