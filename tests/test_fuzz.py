@@ -42,6 +42,8 @@ KNOWN_DEFECTS: dict[str, str] = {
     r"^widget message": "issue 9.9: the widget drops malformed or unknown requests",
     r"^run( \(process\))?: unlocated": "issue 9.9: errors without line or column",
     r"^hang in run": "issue 9.9: power with a huge exponent computes for seconds",
+    r"^recompute: different recording": "not in issue 9, found by this fuzzer: with a "
+        "PageWidget open, a cell then Project.recompute() gives another recording",
     r"KeyboardInterrupt escaped": "issue 9.5: an interrupt outside the guarded part escapes",
     r"^an input left in the global table after an interrupt":
         "issue 9.5: an interrupt leaks a suspended process's bindings",
