@@ -15,7 +15,7 @@ A process that ends or is stopped puts back what it still binds (`variables.rest
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Callable, Generator, Iterator
+from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
 from typing import Any
 
