@@ -30,13 +30,27 @@ WALK = 'make "k 5\nto walk :k\nfd 1\nwait 0\nwalk :k + 1\nend\nnewturtle "ant\nl
 
 @contextmanager
 def interrupt_after(seconds: float) -> Iterator[None]:
-    """Sends the main thread SIGINT, as a kernel interrupt does."""
-    timer = threading.Timer(seconds, _thread.interrupt_main)
-    timer.start()
+    """Sends the main thread SIGINT, as a kernel interrupt does. Should that interrupt be
+    lost (a bug), more follow, one every few seconds, so the test fails instead of running
+    for ever; the test then fails on the count of interrupts it needed."""
+    done = threading.Event()
+    sent = []
+
+    def interrupt() -> None:
+        wait = seconds
+        while not done.wait(wait):
+            sent.append(1)
+            _thread.interrupt_main()
+            wait = 5.0
+
+    thread = threading.Thread(target=interrupt, daemon=True)
+    thread.start()
     try:
         yield
     finally:
-        timer.cancel()
+        done.set()
+        thread.join()
+    assert len(sent) <= 1, f"{len(sent)} interrupts were needed: the first one was lost"
 
 
 @pytest.mark.parametrize("seconds", [0.3, 0.7, 1.1])
