@@ -4,7 +4,7 @@ mutations of the paper's programs, the widget's messages), each run in a forked 
 
 Each must end in output or a located LogoError, in a process still alive, responding to
 the interrupt, and healthy afterwards (see tests/fuzzing/oracle.py). A finding that is one
-of the `KNOWN_DEFECTS` (issue 9, being fixed on other branches) makes its family xfail and
+of the `KNOWN_DEFECTS` (none today) makes its family xfail and
 names it; any other finding fails. The long run is bench/fuzz.py (50 000 inputs, a report
 grouped by root cause); `test_the_long_run` runs it here when MWTURTLE_FUZZ_LONG=1.
 """
@@ -27,27 +27,10 @@ SAMPLE_FAMILIES = [*FAMILIES, "widget"]
 # suite shares a loaded machine (bench/fuzz.py waits 5 s).
 SAMPLE_GRACE = 30.0
 
-# Findings of current main that issue 9 lists, by a pattern of their signature. When a fix
-# lands, its pattern stops matching and the family passes; remove the entry then.
-KNOWN_DEFECTS: dict[str, str] = {
-    r"^crash \(SIGSEGV\)": "issue 9.1: waiting recursion and deep lists exhaust the C stack",
-    r"too many (statically nested blocks|nested parentheses|levels of indentation)":
-        "issue 9.6: Python's compiler limits",
-    r"RecursionError escaped": "issue 9.6: deep brackets overflow the reader",
-    r"TypeError: '…' object is not iterable": "issue 9.3: the word wait in a data list",
-    r"invalid character|embedded null character|^wrong output \(names\)|"
-    r"NameError: name '…' is not defined": "issue 9.8 and 9.9: names and inf in generated code",
-    r"math domain error": "issue 9.9: remainder of an infinite number",
-    r"non-finite|OverflowError|MemoryError": "issue 9.4, 9.7, 9.9: non-finite and huge values",
-    r"^widget message": "issue 9.9: the widget drops malformed or unknown requests",
-    r"^run( \(process\))?: unlocated": "issue 9.9: errors without line or column",
-    r"^hang in run": "issue 9.9: power with a huge exponent computes for seconds",
-    r"^recompute: different recording": "not in issue 9, found by this fuzzer: with a "
-        "PageWidget open, a cell then Project.recompute() gives another recording",
-    r"KeyboardInterrupt escaped": "issue 9.5: an interrupt outside the guarded part escapes",
-    r"^an input left in the global table after an interrupt":
-        "issue 9.5: an interrupt leaks a suspended process's bindings",
-}
+# Known defects the sample may find, by a pattern of their signature, each with its reason: a
+# finding that matches one makes its family xfail, naming it. Every defect of issue 9 the
+# fuzzer found is fixed, so none is known: any finding fails its family.
+KNOWN_DEFECTS: dict[str, str] = {}
 
 
 def known(signature: str) -> str | None:

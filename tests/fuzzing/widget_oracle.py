@@ -46,16 +46,15 @@ def judge_widget(case: Case, stage: Stage, seconds: float) -> Verdict:
     run_cell(project, "widget setup", setup, ticks, seconds)
     widget = PageWidget(project)
     sent: list[tuple[Any, Any]] = []
-    widget.player.send = lambda content, buffers=None: sent.append((content, buffers))  # type: ignore[method-assign]
+    widget.send = lambda content, buffers=None: sent.append((content, buffers))  # type: ignore[method-assign]
     stopped = False
     for action in actions[1:]:
         stage(action[0])
         if action[0] == "cell":
             status, _ = run_cell(project, "widget cell", action[1], action[2], seconds)
             stopped = stopped or status == "stopped"
-            widget.link.changed()
         elif action[0] == "initial":
-            stopped = slider(widget, action[1], action[2], seconds) or stopped
+            stopped = slider(widget, action[1], action[2], sent, seconds) or stopped
         else:
             stopped = message(widget, action[1], sent, seconds) or stopped
     check_health(project, stage, seconds, recompute=not stopped)
@@ -67,7 +66,7 @@ def message(widget: PageWidget, content: Any, sent: list[Any], seconds: float) -
     before = len(sent)
     try:
         with interrupt_after(seconds):
-            widget.player._on_message(widget.player, content, [])
+            widget._on_message(widget, content, [])
     except BaseException as failure:
         if isinstance(failure, KeyboardInterrupt) or getattr(failure, "kind", "") == "stopped":
             return True
@@ -76,27 +75,35 @@ def message(widget: PageWidget, content: Any, sent: list[Any], seconds: float) -
     if len(sent) == before:
         kind = shape(content, widget.project.world.pages)
         raise Finding(f"widget message: no reply to {kind}", repr(content)[:300])
-    for reply, _buffers in sent[before:]:
-        if not isinstance(reply, dict) or "type" not in reply:
-            raise Finding("widget message: a reply with no type", repr(reply)[:300])
+    check_replies(sent[before:])
     return False
 
 
-def slider(widget: PageWidget, turtle: str, initial: dict[str, Any], seconds: float) -> bool:
-    """Moves a slider the way the widget does (`_recompute` → `set_initial`)."""
-    if turtle not in widget.turtle_dropdown.options:
+def check_replies(replies: list[Any]) -> None:
+    """Every reply has a type; none reports a failure of ours (the handler answers an
+    exception of ours as an error reply, so it must be looked for there)."""
+    for reply, _buffers in replies:
+        if not isinstance(reply, dict) or "type" not in reply:
+            raise Finding("widget message: a reply with no type", repr(reply)[:300])
+        text = str(reply.get("message", ""))
+        if reply["type"] == "error" and "internal error" in text:
+            raise Finding(f"widget message: {normalized(text)}", text[:300])
+
+
+def slider(
+    widget: PageWidget, turtle: str, initial: dict[str, Any], sent: list[Any], seconds: float
+) -> bool:
+    """Moves a slider the way the browser does (an "initial" message)."""
+    if turtle not in widget.project.world.page.turtles:
         return False
-    widget.turtle_dropdown.value = turtle
-    values = {key: tuple(value) if isinstance(value, list) else value
-              for key, value in initial.items()}
+    content = {"type": "initial", "turtle": turtle, **initial}
+    before = len(sent)
     try:
         with interrupt_after(2 * seconds):
-            widget._recompute(**values)
+            widget._on_message(widget, content, [])
     except BaseException as failure:
         if isinstance(failure, KeyboardInterrupt):
             return True
         raise escaped("widget slider", failure) from None
-    for note in widget.link.notes.get(widget.page.name, []):
-        if "internal error" in note:
-            raise Finding(f"widget slider: {normalized(note)}", note)
+    check_replies(sent[before:])
     return False

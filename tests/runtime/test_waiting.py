@@ -176,7 +176,7 @@ def test_the_word_wait_in_data_does_not_break_a_process() -> None:
 def test_a_procedure_that_launches_a_waiting_forever_runs_in_a_process() -> None:
     project = Project()
     project.run('to f\nforever [wait 1 fd 1]\nend\nnewturtle "ant\nlaunch [f]', ticks=14)
-    assert project.page.scheduler.errors == []
+    assert list(project.page.scheduler.errors) == []
     assert project.run("print ycor") == "2\n"
 
 
@@ -189,7 +189,7 @@ def test_wait_inside_run_pauses_the_process() -> None:
     assert project.run("print ycor") == "1\n"
     project.run("", ticks=5)
     assert project.run("print ycor") == "2\n"
-    assert project.page.scheduler.errors == []
+    assert list(project.page.scheduler.errors) == []
 
 
 @pytest.mark.parametrize(
@@ -216,7 +216,7 @@ def test_wait_pauses_in_every_list_a_primitive_runs(instruction: str) -> None:
     assert project.run("print ycor") == "1\n"
     project.run("", ticks=6)
     assert project.run("print ycor") == "2\n"
-    assert project.page.scheduler.errors == []
+    assert list(project.page.scheduler.errors) == []
 
 
 def test_output_and_errors_come_out_of_a_list_that_waited() -> None:
