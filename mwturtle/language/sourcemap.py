@@ -52,10 +52,46 @@ class SourceMap:
     lines: dict[int, list[tuple[int, int, n.Token]]]
 
 
-# Keyed weakly by the generated code objects: a map lives as long as its function (a run
-# list dropped from the interpreter's cache, a procedure redefined, a project let go takes
-# its maps with it), and no project can see another's.
-_SOURCE_MAPS: weakref.WeakKeyDictionary[CodeType, SourceMap] = weakref.WeakKeyDictionary()
+class _MapsByCode:
+    """Source maps keyed weakly by the identity of generated code objects: a map lives as
+    long as its function (a run list dropped from the interpreter's cache, a procedure
+    redefined, a project let go takes its maps with it), and no project can see another's.
+
+    By identity, not equality: two code objects compiled from the same text compare equal
+    whatever their file names (two projects' `fd :x`), so a `WeakKeyDictionary` would give
+    one the other's map, and drop it when the other dies."""
+
+    def __init__(self) -> None:
+        self._maps: dict[int, tuple[weakref.ref[CodeType], SourceMap]] = {}
+
+    def __setitem__(self, code: CodeType, source_map: SourceMap) -> None:
+        key = id(code)
+
+        def forget(dead: weakref.ref[CodeType]) -> None:
+            entry = self._maps.get(key)
+            if entry is not None and entry[0] is dead:
+                del self._maps[key]
+
+        self._maps[key] = (weakref.ref(code, forget), source_map)
+
+    def get(self, code: CodeType) -> SourceMap | None:
+        entry = self._maps.get(id(code))
+        return entry[1] if entry is not None and entry[0]() is code else None
+
+    def __contains__(self, code: CodeType) -> bool:
+        return self.get(code) is not None
+
+    def __getitem__(self, code: CodeType) -> SourceMap:
+        source_map = self.get(code)
+        if source_map is None:
+            raise KeyError(code)
+        return source_map
+
+    def __len__(self) -> int:
+        return len(self._maps)
+
+
+_SOURCE_MAPS = _MapsByCode()
 _COUNTER = itertools.count()
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import gc
+
 import pytest
 
 from mwturtle import LogoError, Project
@@ -86,3 +88,20 @@ def test_constants_python_cannot_write_reach_the_function_as_values() -> None:
     assert interpreter.run("f") == "[inf]\n1\n"
     function = interpreter.namespace[python_name("U_", "f")]
     assert len(function.__kwdefaults__) == 1  # the deep list; `list 1e400` is computed
+
+
+def test_each_compilation_keeps_its_own_source_map_though_their_code_is_equal() -> None:
+    # The same Python text (so equal code objects) from Logo at other lines: each project
+    # must place its own error, and forgetting one's functions must not lose the other's map.
+    first, second = Project(), Project()
+    first.run('to f\nfd "x\nend')
+    second.run('\n\n\nto f\nfd "x\nend')
+    for project, line in [(first, 2), (second, 5), (first, 2)]:
+        with pytest.raises(LogoError) as caught:
+            project.run("f")
+        assert (caught.value.line, caught.value.procedure) == (line, "f")
+    del second
+    gc.collect()
+    with pytest.raises(LogoError) as caught:
+        first.run("f")
+    assert caught.value.line == 2
