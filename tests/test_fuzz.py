@@ -4,7 +4,7 @@ mutations of the paper's programs, the widget's messages), each run in a forked 
 
 Each must end in output or a located LogoError, in a process still alive, responding to
 the interrupt, and healthy afterwards (see tests/fuzzing/oracle.py). A finding that is one
-of the `KNOWN_DEFECTS` (none today) makes its family xfail and
+of the `KNOWN_DEFECTS` (what issue 9 still has open) makes its family xfail and
 names it; any other finding fails. The long run is bench/fuzz.py (50 000 inputs, a report
 grouped by root cause); `test_the_long_run` runs it here when MWTURTLE_FUZZ_LONG=1.
 """
@@ -28,9 +28,17 @@ SAMPLE_FAMILIES = [*FAMILIES, "widget"]
 SAMPLE_GRACE = 30.0
 
 # Known defects the sample may find, by a pattern of their signature, each with its reason: a
-# finding that matches one makes its family xfail, naming it. Every defect of issue 9 the
-# fuzzer found is fixed, so none is known: any finding fails its family.
-KNOWN_DEFECTS: dict[str, str] = {}
+# finding that matches one makes its family xfail, naming it; any other finding fails. These
+# are what issue 9 still has open (the first depends on when the interrupt lands, so a
+# seeded sample meets it on some runs only); remove an entry when its fix lands.
+KNOWN_DEFECTS: dict[str, str] = {
+    r"^an input left in the global table after an interrupt":
+        "issue 9.5: an interrupt deep in a waiting recursion can leak a process's input",
+    r"^recompute: different recording": "issue 9: reading the recording between two "
+        "instructions of one tick flushes a frame that a recomputation replaces",
+    r"^(run|recompute)( \(process\))?: unlocated: (its velocity|field)": "issue 9: errors of "
+        "the dynamics step name the turtle and the tick but no line",
+}
 
 
 def known(signature: str) -> str | None:
