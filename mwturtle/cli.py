@@ -15,11 +15,11 @@ from pathlib import Path
 from . import __version__
 from .errors import LogoError
 from .project import Project
-from .views.animation import render_animation
+from .views.animation import FORMATS, render_animation
 from .views.png import render_png
 from .views.svg import render_svg
 
-ANIMATIONS = ("gif", "webp", "apng")  # the --gif, --webp, --apng options
+ANIMATIONS = tuple(FORMATS)  # the --gif, --webp, --apng options
 # The largest side of a picture, in pixels: 8192 by 8192 is already a 256 MB image to draw.
 LARGEST_SIDE = 8192
 

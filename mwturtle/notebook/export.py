@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from ..recording import Recording
-from ..views.animation import FPS, FRAMES, animation_ticks, render_animation
+from ..views.animation import FORMATS, FPS, FRAMES, animation_ticks, render_animation
 from ..views.png import render_png
 from ..views.svg import render_svg
 from .assets import js_bundle
@@ -34,7 +34,7 @@ SCRIPT_UNSAFE: dict[str, str | int | None] = {
 
 
 gif_ticks = animation_ticks  # the ticks a GIF shows (its old name)
-ANIMATIONS = {".gif": "gif", ".webp": "webp", ".apng": "apng"}  # by file suffix
+ANIMATIONS = {f".{kind}": kind for kind in FORMATS}  # by file suffix
 
 
 def render_gif(
