@@ -1,0 +1,268 @@
+"""What the chapters say, checked against the recording of the Logo they run.
+
+Each test runs the chapter's own cells (read from the notebook, see chapters.py), measures
+the claim in the recording or on the live turtles, and checks the number the text gives.
+The errors of issue 17 (part 1) are each pinned here: the solar day, the spring pendulum's
+length and period, the escape speeds, the pursuit's lag and order, the Lissajous pen, the
+figures that must fit on the page, the tour's reset.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+from mwturtle.views.series import distance, series
+from tests.notebooks.chapters import (
+    NOTEBOOKS,
+    Chapter,
+    angle_turned,
+    distance_from,
+    page_half_size,
+)
+
+# --- 03-fields: the solar day, on an eccentric orbit ---------------------------------------
+
+
+@pytest.fixture
+def spinning_earth() -> tuple[Chapter, int]:
+    chapter = Chapter("03-fields")
+    chapter.run(chapter.find("(:distance * :distance)", "--reset"))  # gravity and field
+    return chapter, chapter.find("--page spinning")
+
+
+def solar_day(chapter: Chapter, index: int, source: str | None = None) -> tuple[float, float]:
+    """Runs the spinning earth; gives (ticks of a mean solar day, ticks of one orbit)."""
+    project = chapter.run(index, source=source)
+    recording = project.page.recording
+    earth, sun = series(recording, "earth"), series(recording, "sun")
+    orbit = np.unwrap(np.arctan2(earth.y - sun.y, earth.x - sun.x))
+    orbits = (orbit[-1] - orbit[0]) / (2 * math.pi)
+    assert orbits == pytest.approx(round(orbits), abs=0.01), "the run is whole orbits"
+    seen = angle_turned(series(recording, "sun", observer="earth"))
+    day = 2 * math.pi / abs(seen[-1] - seen[0]) * earth.tick[-1]
+    return day, earth.tick[-1] / orbits
+
+
+def test_the_spinning_earths_solar_day_is_shorter_than_a_turn(spinning_earth) -> None:
+    chapter, index = spinning_earth
+    assert "earth, forever [rt 3]" in chapter.logo(index)
+    day, year = solar_day(chapter, index)
+    one_turn = 360 / 3
+    assert year == pytest.approx(417, abs=1)
+    assert day == pytest.approx(360 / (3 + 360 / year), abs=0.2)
+    assert round(day) == 93 < one_turn
+    text = chapter.text("a day by the sun")
+    assert "≈ 93 ticks" in text and "*shorter* than one true turn" in text
+    assert "a little longer than one true turn" not in text
+
+
+def test_spinning_with_the_orbit_makes_the_solar_day_longer(spinning_earth) -> None:
+    chapter, index = spinning_earth
+    source = chapter.source(index).replace("--page spinning", "--page prograde")
+    day, _year = solar_day(chapter, index, source.replace("forever [rt 3]", "forever [lt 3]"))
+    assert round(day) == 168 > 360 / 3
+    assert "≈ 168 ticks" in chapter.text("a day by the sun")
+
+
+def test_the_eccentric_orbit_brings_the_sun_in_and_out(spinning_earth) -> None:
+    chapter, index = spinning_earth
+    recording = chapter.run(index).page.recording
+    seen = series(recording, "sun", observer="earth")
+    near, far = distance_from(seen).min(), distance_from(seen).max()
+    assert (round(near), round(far)) == (69, 150)
+    assert "comes in to 69 and goes out to 150 again every 417 ticks" in chapter.text(
+        "So that the picture shows the spin"
+    )
+
+
+# --- 03-fields: the spring pendulum ---------------------------------------------------------
+
+
+def swing_period(track) -> float:
+    """The mean ticks between crossings under the pivot (x = 0) going west, interpolated."""
+    x = track.x
+    crossings = [
+        tick - 1 + x[tick - 1] / (x[tick - 1] - x[tick])
+        for tick in range(1, len(x))
+        if x[tick - 1] > 0 >= x[tick]
+    ]
+    assert len(crossings) >= 3
+    return float(np.diff(crossings).mean())
+
+
+def test_the_big_spring_pendulum_swings_in_length_and_period() -> None:
+    chapter = Chapter("03-fields")
+    bob = series(chapter.run(chapter.find("to spring")).page.recording, "bob")
+    length = distance_from(bob, 0, 100)
+    assert (round(length.min()), round(length.max())) == (75, 131)
+    # The chapter counts the first tick past the line, as its text says: 216 and 217 ticks.
+    crossings = [tick for tick in range(1, len(bob.x)) if bob.x[tick - 1] > 0 >= bob.x[tick]]
+    assert list(np.diff(crossings)) == [216, 217]
+    start_angle = math.atan2(120, 100 - 60)
+    assert round(2 * math.pi * math.sqrt(102.5 / 0.1) * (1 + start_angle**2 / 16)) == 221
+    assert "between about 75 and 131" in chapter.text("that bounce is not small")
+    assert "221 ticks" in chapter.text("The swing takes longer than 201 ticks")
+
+
+def test_a_small_swing_takes_what_the_formula_says() -> None:
+    chapter = Chapter("03-fields")
+    chapter.run(chapter.find("to spring"))
+    bob = series(chapter.run(chapter.find("--page small")).page.recording, "bob")
+    length = distance_from(bob, 0, 100)
+    assert length.min() >= 102.4 and length.max() <= 102.65
+    period = swing_period(bob)
+    small_swing = 2 * math.pi * math.sqrt(102.5 / 0.1)
+    assert period == pytest.approx(201.6, abs=0.1)
+    assert abs(period - small_swing * (1 + math.radians(10) ** 2 / 16)) < 0.2
+    assert "takes 201.6 ticks" in chapter.text("The small swing keeps its length")
+
+
+def test_the_spring_constant_is_per_unit_mass() -> None:
+    # `field` outputs an acceleration: a heavier bob swings the same.
+    chapter = Chapter("03-fields")
+    index = chapter.find("to spring")
+    light = series(chapter.run(index).page.recording, "bob")
+    heavy_source = chapter.source(index).replace('newturtle "bob', 'newturtle "bob setmass 10')
+    heavy = series(chapter.run(index, source=heavy_source).page.recording, "bob")
+    assert np.array_equal(light.x, heavy.x) and np.array_equal(light.y, heavy.y)
+    assert "k/m" in chapter.text("that bounce is not small")
+    assert "not a force" in chapter.text("`field` must output")
+
+
+# --- 00-tour: Galileo's question, and Run All twice ------------------------------------------
+
+
+def test_the_tours_mass_slider_changes_nothing() -> None:
+    chapter = Chapter("00-tour")
+    project = chapter.run(chapter.find('newturtle "slow'))
+    before = series(project.page.recording, "slow")
+    project.set_initial("slow", mass=10)
+    after = series(project.page.recording, "slow")
+    assert project.page.turtles["slow"].mass == 10
+    assert np.array_equal(before.y, after.y) and np.array_equal(before.x, after.x)
+    assert "Nothing changes" in chapter.text("Galileo's question")
+
+
+@pytest.mark.parametrize("path", sorted(NOTEBOOKS.glob("*.ipynb")), ids=lambda path: path.name)
+def test_each_notebooks_first_logo_cell_starts_a_new_project(path) -> None:
+    chapter = Chapter(path.stem)
+    first = next(
+        cell.source
+        for cell in chapter.cells
+        if cell.cell_type == "code" and cell.source.startswith("%%logo")
+    )
+    assert "--reset" in first.splitlines()[0], "Run All twice in one kernel must draw the same"
+
+
+def test_run_twice_the_tour_draws_its_circle_again() -> None:
+    chapter = Chapter("00-tour")
+    first = chapter.find('gray, pd stick_to "black')
+    chapter.run(first)
+    chapter.run(chapter.find("output [0 -0.01]"))  # the tour's last page: gravity
+    recording = chapter.run(first).page.recording
+    assert distance_from(series(recording, "gray")).min() == pytest.approx(100, abs=1e-3)
+
+
+# --- 02-points-of-view: the pursuers -------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def pursuit() -> tuple[Chapter, object]:
+    chapter = Chapter("02-points-of-view")
+    return chapter, chapter.run(chapter.find('towards "t2')).page.recording
+
+
+def test_the_pursuers_lag_grows_as_half_log(pursuit) -> None:
+    chapter, recording = pursuit
+    ticks, side = distance(recording, "t1", "t2")
+    met = int(next(tick for tick, gap in zip(ticks, side, strict=True) if gap <= 1))
+    assert met == 202
+    exact = 200 - 1  # one step apart, in the exact motion (the side is 200 - t)
+    assert met - exact == 3
+    for tick in (50, 100, 150):
+        lag = side[tick] - (200 - tick)
+        assert lag == pytest.approx(math.log(200 / side[tick]) / 2, abs=0.02)
+    half_log = sum(1 / (2 * d) for d in range(1, 201))
+    assert 2.6 < math.log(200) / 2 < half_log < 3
+    text = chapter.text("about 3 ticks late")
+    assert "at tick 199" in text and "½·ln 200 ≈ 2.6" in text
+
+
+def test_t1_steps_first_and_t4_aims_at_a_t1_that_has_moved(pursuit) -> None:
+    chapter, recording = pursuit
+    t1, t4 = series(recording, "t1"), series(recording, "t4")
+    # t2 has not moved when t1 aims at it: straight north, from (-100, -100) to (-100, 100).
+    assert t1.heading[1] == pytest.approx(0, abs=1e-4)
+    # t4 aims at t1 where t1 is after its step, (-100, -99): a little north of west.
+    moved = 270 + math.degrees(math.atan2(1, 200))
+    assert t4.heading[1] == pytest.approx(moved, abs=1e-3) and moved - 270 > 0.2
+    assert "t1 steps first" in chapter.text("about 3 ticks late")
+
+
+def test_the_pursuers_colours_are_the_ones_the_text_names(pursuit) -> None:
+    chapter, _recording = pursuit
+    logo = chapter.logo(chapter.find('towards "t2'))
+    colours = dict(re.findall(r'newturtle "(t\d) .*setc "(\w+)', logo))
+    assert len(colours) == 4
+    text = chapter.text("An old puzzle")
+    for name, colour in colours.items():
+        assert f"{name} {'is ' if name == 't1' else ''}{colour}" in text
+
+
+# --- 01-glass-planes: the first cusp on the page ---------------------------------------------
+
+
+def test_the_whole_cycloid_is_on_the_page() -> None:
+    chapter = Chapter("01-glass-planes")
+    project = chapter.run(chapter.find("forever [fd 1 rt 1]", "--reset"))
+    gray = series(project.page.recording, "gray")
+    half_width, half_height = page_half_size(project)
+    assert np.abs(gray.x).max() < half_width and np.abs(gray.y).max() < half_height
+    cusps = [
+        int(tick) for tick, speed in zip(gray.tick[1:], gray.speed[1:], strict=True) if speed < 1e-3
+    ]
+    assert cusps == [1, 361]
+    assert -half_width < gray.x[1] < gray.x[361] < half_width
+
+
+# --- the views of E5 fit on the page ----------------------------------------------------------
+
+
+@pytest.mark.parametrize("stem", ["00-tour", "02-points-of-view"])
+def test_each_turtle_sees_the_other_whole(stem: str) -> None:
+    chapter = Chapter(stem)
+    project = chapter.run(chapter.find("fd 3 rt 4"))
+    half_width, half_height = page_half_size(project)
+    for observer, other in (("gray", "black"), ("black", "gray"), (None, "gray"), (None, "black")):
+        seen = series(project.page.recording, other, observer=observer)
+        assert np.abs(seen.x).max() < half_width - 10, (observer, other)
+        assert np.abs(seen.y).max() < half_height - 10, (observer, other)
+
+
+# --- the plots say what they show -------------------------------------------------------------
+
+
+@pytest.mark.parametrize("path", sorted(NOTEBOOKS.glob("*.ipynb")), ids=lambda path: path.name)
+def test_every_plot_has_axis_labels_and_a_legend(path) -> None:
+    chapter = Chapter(path.stem)
+    for index, cell in enumerate(chapter.cells):
+        if cell.cell_type == "code" and "plt.show()" in cell.source:
+            for call in ("set_xlabel(", "set_ylabel(", "legend("):
+                assert call in cell.source, f"{path.name} cell {index} has no {call}"
+
+
+# --- quick-reference: v-rotate and the tick a launched process wakes --------------------------
+
+
+def test_the_quick_references_claims() -> None:
+    chapter = Chapter("quick-reference")
+    chapter.run(chapter.find("wait 10"))
+    assert chapter.printed == "tick 61\n"
+    assert "1 + 60 = 61" in chapter.text("`ticks` reports")
+    chapter.run(chapter.find("v-rotate [0 1] 90"))
+    assert "[1 0]\n" in chapter.printed  # north turned 90 degrees is east: clockwise
+    assert "*clockwise*" in chapter.text("v-rotate v n")
