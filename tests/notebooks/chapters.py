@@ -38,11 +38,17 @@ class Chapter:
         self.printed = ""  # what the last cell run printed
 
     def find(self, *needles: str, kind: str = "code") -> int:
-        """Gives the number of the one cell of that kind holding every needle."""
+        """Gives the number of the one cell of that kind holding every needle (in markdown,
+        where a line ends is not part of the text: spaces and line breaks match alike)."""
+
+        def searched(text: str) -> str:
+            return " ".join(text.split()) if kind == "markdown" else text
+
         found = [
             index
             for index, cell in enumerate(self.cells)
-            if cell.cell_type == kind and all(needle in cell.source for needle in needles)
+            if cell.cell_type == kind
+            and all(searched(needle) in searched(cell.source) for needle in needles)
         ]
         assert len(found) == 1, f"{self.stem}: {len(found)} {kind} cells hold {needles}"
         return found[0]
@@ -51,8 +57,9 @@ class Chapter:
         return str(self.cells[index].source)
 
     def text(self, *needles: str) -> str:
-        """Gives the markdown cell holding every needle (the claim is in it, as written)."""
-        return self.source(self.find(*needles, kind="markdown"))
+        """Gives the text of the markdown cell holding every needle, its lines joined by
+        single spaces (a claim is looked for in it as written, wherever its lines break)."""
+        return " ".join(self.source(self.find(*needles, kind="markdown")).split())
 
     def solutions(self) -> list[int]:
         """Gives the numbers of the `%%logo` cells tagged `solution`, in order."""

@@ -121,6 +121,19 @@ def test_a_small_swing_takes_what_the_formula_says() -> None:
     assert "takes 201.6 ticks" in chapter.text("The small swing keeps its length")
 
 
+def test_the_spring_alone_bounces_with_period_two_pi_over_root_k() -> None:
+    # Hung straight down, stretched, at rest: only the bounce, 2π/√0.04 ≈ 31 ticks.
+    chapter = Chapter("03-fields")
+    index = chapter.find("to spring")
+    hanging = chapter.source(index).replace("setpos [120 60]", "setpos [0 -30]")
+    assert hanging != chapter.source(index)
+    bob = series(chapter.run(index, source=hanging).page.recording, "bob")
+    assert np.abs(bob.x).max() < 1e-9
+    lowest = [t for t in range(1, len(bob.y) - 1) if bob.y[t - 1] > bob.y[t] <= bob.y[t + 1]]
+    assert np.diff(lowest).mean() == pytest.approx(2 * math.pi / math.sqrt(0.04), abs=0.3)
+    assert "≈ 31 ticks" in chapter.text("that bounce is not small")
+
+
 def test_the_spring_constant_is_per_unit_mass() -> None:
     # `field` outputs an acceleration: a heavier bob swings the same.
     chapter = Chapter("03-fields")
@@ -227,6 +240,17 @@ def test_the_whole_cycloid_is_on_the_page() -> None:
     ]
     assert cusps == [1, 361]
     assert -half_width < gray.x[1] < gray.x[361] < half_width
+
+
+def test_the_oscillation_is_a_cosine_here_and_a_sine_from_the_middle() -> None:
+    # E4: the paper's 2·d·sin t is this cosine with the clock started 90 ticks later.
+    chapter = Chapter("01-glass-planes")
+    recording = chapter.run(chapter.find('small, stick_to "gray pd')).page.recording
+    offset = series(recording, "small").x - series(recording, "big").x
+    assert offset[0] == pytest.approx(100, abs=1e-3) and abs(offset[90]) < 1e-3
+    later = np.arange(90, 421)
+    assert np.abs(offset[later] - (-100 * np.sin(np.radians(later - 90)))).max() < 1e-3
+    assert "2·d·sin t" in chapter.text("a *simple harmonic oscillation*")
 
 
 # --- the views of E5 fit on the page ----------------------------------------------------------

@@ -151,7 +151,7 @@ def test_the_slow_probe_comes_back_and_so_does_the_near_one_much_later(probes) -
     assert near.argmax() == pytest.approx(3870, abs=15)
     assert near.max() == pytest.approx(1389, abs=2) and near[-1] < near.max()
     text = chapter.text("Solution 1, explained")
-    assert "r ≈ 1389, at\ntick ≈ 3870" in text and "every 1091 ticks" in text
+    assert "r ≈ 1389, at tick ≈ 3870" in text and "every 1091 ticks" in text
 
 
 def test_keplers_third_law(probes) -> None:
@@ -208,7 +208,12 @@ def test_the_fourth_body_near_in_is_thrown_out(four_bodies) -> None:
     small = distance_from(series(chapter.run(index, source=near_in).page.recording, "d"))
     # A close encounter is chaotic: the bounds are loose, the text says so.
     assert small.min() < 40 and small[1800] > 1400
-    assert "within 35 of the centre" in chapter.text("Solution 1, explained")
+    rounded = near_in.replace("(list sqrt 1125.6 / 200 0)", "[2.372 0]")
+    assert rounded != near_in
+    nearer = distance_from(series(chapter.run(index, source=rounded).page.recording, "d"))
+    assert round(nearer.min()) == 23
+    text = chapter.text("Solution 1, explained")
+    assert "within 35 of the centre" in text and "at 2.372 instead" in text
 
 
 def test_after_unstick_a_turtle_has_no_velocity() -> None:
