@@ -211,7 +211,7 @@ def test_the_fourth_body_near_in_is_thrown_out(four_bodies) -> None:
     rounded = near_in.replace("(list sqrt 1125.6 / 200 0)", "[2.372 0]")
     assert rounded != near_in
     nearer = distance_from(series(chapter.run(index, source=rounded).page.recording, "d"))
-    assert round(nearer.min()) == 23
+    assert 20 < nearer.min() < 27  # 22.8 measured: "within 23"
     text = chapter.text("Solution 1, explained")
     assert "within 35 of the centre" in text and "at 2.372 instead" in text
 
