@@ -1,40 +1,47 @@
-// Decoding a recording chunk, mirroring `decode` in mwturtle/recording_schema.py; the byte
-// layout is in docs/recording.md: a 48-byte header, the names as UTF-8 JSON, then the four
-// tables column by column, every array padded to a multiple of 8 bytes.
+// Decoding a recording chunk, mirroring mwturtle/recording/chunk.py; the byte layout is in
+// docs/recording.md: a 48-byte header (and the directory of tables beyond version 1's), the
+// names as UTF-8 JSON, then every table column by column, each array padded to a multiple of
+// 8 bytes. The tables are declarations (js/tables.js for version 1's, generated from Python's
+// registry; the header's directory for the others): nothing here names a column.
+
+import { VERSION_1_TABLES } from "./tables.js";
 
 export const SCHEMA_VERSION = 1;
 export const HEADER_SIZE = 48;
 const ALIGNMENT = 8;
 const MAGIC = "MWTR";
-
-// Column name -> typed array constructor, in wire order (WIRE_TABLES in recording_schema.py).
-export const WIRE_TABLES = {
-  frames: { tick: Int32Array, start: Uint32Array },
-  rows: {
-    turtle: Int32Array,
-    x: Float32Array,
-    y: Float32Array,
-    heading: Float32Array,
-    size: Float32Array,
-    color: Float32Array,
-    visible: Uint8Array,
-  },
-  segments: {
-    tick: Int32Array,
-    start_tick: Int32Array,
-    turtle: Int32Array,
-    x0: Float32Array,
-    y0: Float32Array,
-    x1: Float32Array,
-    y1: Float32Array,
-    color: Float32Array,
-    width: Float32Array,
-  },
-  events: { tick: Int32Array, kind: Int32Array, turtle: Int32Array, mark: Uint32Array, value: Float64Array },
+// The typed array of each wire dtype (WIRE_DTYPES in mwturtle/recording/tables.py).
+const TYPED_ARRAYS = {
+  u1: Uint8Array,
+  i1: Int8Array,
+  "<u2": Uint16Array,
+  "<i2": Int16Array,
+  "<u4": Uint32Array,
+  "<i4": Int32Array,
+  "<f4": Float32Array,
+  "<f8": Float64Array,
 };
+// Keys of a decoded chunk that are not tables (RESERVED_NAMES in tables.py).
+const NOT_TABLES = new Set(["names", "counts", "declarations", "tickFrom", "tickTo", "horizon", "pageWidth", "pageHeight"]);
 
-export const EVENT_KINDS = { new: 1, remove: 2, clean: 3, observer: 4, background: 5 };
-export const WHITE = 9; // the page's colour until a "background" event says otherwise
+/**
+ * Give a declared table ({name, columns: [[name, dtype]...], index}) as the player uses it:
+ * {name, columns: {column: typed-array type}, index: {column: the table it numbers}, ticked}.
+ */
+export function wireTable(declared) {
+  const columns = {};
+  for (const [name, dtype] of declared.columns) {
+    if (!(dtype in TYPED_ARRAYS)) throw new Error(`recording chunk has a bad table directory (${dtype})`);
+    columns[name] = TYPED_ARRAYS[dtype];
+  }
+  const first = declared.columns[0];
+  const ticked = first !== undefined && first[0] === "tick" && first[1] === "<i4";
+  return { name: declared.name, columns, index: declared.index || {}, ticked };
+}
+
+export const TABLES_OF_VERSION_1 = VERSION_1_TABLES.map(wireTable);
+// Column name -> typed array constructor, in wire order, for each of version 1's tables.
+export const WIRE_TABLES = Object.fromEntries(TABLES_OF_VERSION_1.map((table) => [table.name, table.columns]));
 
 /** Give the bytes as an ArrayBuffer slice starting 8-byte aligned (copied only if needed). */
 function alignedBuffer(data) {
@@ -58,10 +65,33 @@ export function base64ToBytes(text) {
   return bytes;
 }
 
+/** Give the tables beyond version 1's that a header's directory lists, with their counts. */
+function readDirectory(buffer, offset, length) {
+  if (length === 0) return [];
+  let listing;
+  try {
+    listing = JSON.parse(new TextDecoder("utf-8").decode(new Uint8Array(buffer, offset, length)));
+  } catch (error) {
+    throw new Error(`recording chunk has a bad table directory (${error.message})`);
+  }
+  return listing.map((entry) => {
+    const table = wireTable(entry);
+    if (NOT_TABLES.has(table.name) || table.name in WIRE_TABLES) {
+      throw new Error(`recording chunk has a bad table directory (${table.name})`);
+    }
+    if (!Number.isInteger(entry.count) || entry.count < 0) {
+      throw new Error(`recording chunk has a bad table directory (${table.name} count)`);
+    }
+    return { table, count: entry.count };
+  });
+}
+
 /**
  * Give the chunk in `data`: {tickFrom, tickTo, horizon, pageWidth, pageHeight, names,
- * frames, rows, segments, events}, each table an object of typed-array columns (views of
- * the bytes, not copies). Throws for bytes that are not a chunk of this schema version.
+ * counts, declarations, and one entry per table}, each table an object of typed-array
+ * columns (views of the bytes, not copies); `declarations` lists every table's (as
+ * `wireTable` gives it), version 1's first. Throws for bytes that are not a chunk of this
+ * schema version.
  */
 export function decodeChunk(data) {
   const { buffer, offset: base, length } = alignedBuffer(data);
@@ -74,6 +104,7 @@ export function decodeChunk(data) {
     throw new Error(`recording schema ${version}; this player reads ${SCHEMA_VERSION}`);
   }
   const headerSize = view.getUint16(6, true);
+  if (headerSize < HEADER_SIZE || headerSize > length) throw new Error("recording chunk is truncated");
   const header = {
     tickFrom: view.getInt32(8, true),
     tickTo: view.getInt32(12, true),
@@ -82,12 +113,8 @@ export function decodeChunk(data) {
     pageHeight: view.getFloat32(24, true),
   };
   const namesLength = view.getUint32(28, true);
-  const counts = {
-    frames: view.getUint32(32, true),
-    rows: view.getUint32(36, true),
-    segments: view.getUint32(40, true),
-    events: view.getUint32(44, true),
-  };
+  const listed = TABLES_OF_VERSION_1.map((table, index) => ({ table, count: view.getUint32(32 + 4 * index, true) }));
+  listed.push(...readDirectory(buffer, base + HEADER_SIZE, headerSize - HEADER_SIZE));
   let offset = headerSize;
   const take = (Type, count) => {
     const size = Type.BYTES_PER_ELEMENT * count;
@@ -98,12 +125,12 @@ export function decodeChunk(data) {
   };
   const nameBytes = take(Uint8Array, namesLength);
   const names = JSON.parse(new TextDecoder("utf-8").decode(nameBytes));
+  const counts = {};
   const tables = {};
-  for (const [table, columns] of Object.entries(WIRE_TABLES)) {
-    tables[table] = {};
-    for (const [column, Type] of Object.entries(columns)) {
-      tables[table][column] = take(Type, counts[table]);
-    }
+  for (const { table, count } of listed) {
+    counts[table.name] = count;
+    tables[table.name] = {};
+    for (const [column, Type] of Object.entries(table.columns)) tables[table.name][column] = take(Type, count);
   }
-  return { ...header, names, counts, ...tables };
+  return { ...header, names, counts, declarations: listed.map(({ table }) => table), ...tables };
 }

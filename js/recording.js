@@ -1,7 +1,9 @@
-// What a player holds of a page's recording, mirroring the queries of mwturtle/recording.py:
-// growable typed-array columns filled from chunks (docs/recording.md, "Using chunks").
+// What a player holds of a page's recording, mirroring the queries of mwturtle/recording/:
+// growable typed-array columns filled from chunks (docs/recording.md, "Using chunks"). Which
+// tables and columns there are comes from the chunks' declarations (js/decode.js).
 
-import { EVENT_KINDS, WHITE, WIRE_TABLES } from "./decode.js";
+import { TABLES_OF_VERSION_1 } from "./decode.js";
+import { EVENT_KINDS, PAGE_COLOR } from "./tables.js";
 
 /** A growable typed array: amortised O(1) appends, cheap truncation. */
 class Column {
@@ -78,16 +80,12 @@ function sameValues(columnsA, columnsB, names) {
   return true;
 }
 
-/** The records of one page a player has received: frames, rows, segments, events. */
+/** The records of one page a player has received: version 1's tables and any other. */
 export class PlayerRecording {
   constructor() {
     this.tables = {};
-    for (const [table, columns] of Object.entries(WIRE_TABLES)) {
-      this.tables[table] = {};
-      for (const [column, Type] of Object.entries(columns)) {
-        this.tables[table][column] = new Column(Type);
-      }
-    }
+    this.declarations = {};
+    for (const declared of TABLES_OF_VERSION_1) this._hold(declared);
     this.names = [];
     this.lastTick = -1; // nothing yet
     this.horizon = 0;
@@ -96,16 +94,33 @@ export class PlayerRecording {
     this.version = 0; // bumped by every change, for caches
   }
 
+  /** Hold a table a chunk declares (as `wireTable` gives it), empty. */
+  _hold(declared) {
+    this.declarations[declared.name] = declared;
+    this.tables[declared.name] = {};
+    for (const [column, Type] of Object.entries(declared.columns)) {
+      this.tables[declared.name][column] = new Column(Type);
+    }
+  }
+
   get empty() {
     return this.lastTick < 0;
   }
 
   count(table) {
-    return this.tables[table].tick ? this.tables[table].tick.length : this.tables[table].turtle.length;
+    const columns = Object.values(this.tables[table]);
+    return columns.length ? columns[0].length : 0;
   }
 
   column(table, name) {
     return this.tables[table][name].view();
+  }
+
+  /** Give the rows [start, stop) of a table of ticks whose tick is in [tickFrom, tickTo]. */
+  tickRange(table, tickFrom, tickTo) {
+    const ticks = this.tables[table].tick;
+    const start = lowerBound(ticks.data, ticks.length, tickFrom);
+    return [start, Math.max(start, upperBound(ticks.data, ticks.length, tickTo))];
   }
 
   clear() {
@@ -124,6 +139,29 @@ export class PlayerRecording {
   }
 
   /**
+   * Give where each table is cut to drop what is held from `tick` on: a table of ticks at its
+   * first row of `tick` or later, a table numbered by one (a frame's rows) at the index that
+   * one holds at its cut.
+   */
+  _cuts(tick) {
+    const cuts = {};
+    for (const [name, declared] of Object.entries(this.declarations)) {
+      if (!declared.ticked) continue;
+      const ticks = this.tables[name].tick;
+      cuts[name] = lowerBound(ticks.data, ticks.length, tick);
+    }
+    for (const [name, declared] of Object.entries(this.declarations)) {
+      if (!declared.ticked) continue;
+      for (const [column, numbered] of Object.entries(declared.index)) {
+        if (this.declarations[numbered].ticked) continue;
+        const values = this.tables[name][column];
+        cuts[numbered] = cuts[name] < values.length ? values.data[cuts[name]] : this.count(numbered);
+      }
+    }
+    return cuts;
+  }
+
+  /**
    * Take a chunk. A chunk from tick 0 replaces everything; a chunk from tick T replaces what
    * is held from tick T on. Gives {accepted, stable, needFrom}: `stable` says whether what
    * was held of tick T came back unchanged (so trails drawn from it stay valid); a chunk that
@@ -133,6 +171,9 @@ export class PlayerRecording {
     if (chunk.tickFrom !== 0 && (this.empty || chunk.tickFrom > this.lastTick)) {
       return { accepted: false, stable: true, needFrom: this.empty ? 0 : this.lastTick };
     }
+    for (const declared of chunk.declarations || []) {
+      if (!(declared.name in this.declarations)) this._hold(declared);
+    }
     const tickFrom = chunk.tickFrom;
     let stable = true;
     if (tickFrom === 0) {
@@ -140,27 +181,20 @@ export class PlayerRecording {
       this.clear();
       this.horizon = chunk.horizon;
     } else {
-      const frameTicks = this.tables.frames.tick;
-      const segmentTicks = this.tables.segments.tick;
-      const eventTicks = this.tables.events.tick;
-      const frameCut = lowerBound(frameTicks.data, frameTicks.length, tickFrom);
-      const rowCut = frameCut < frameTicks.length ? this.tables.frames.start.data[frameCut] : this.count("rows");
-      const segmentCut = lowerBound(segmentTicks.data, segmentTicks.length, tickFrom);
-      const eventCut = lowerBound(eventTicks.data, eventTicks.length, tickFrom);
-      stable = this._sameTick(chunk, tickFrom, { frameCut, rowCut, segmentCut, eventCut });
-      for (const column of Object.values(this.tables.frames)) column.truncate(frameCut);
-      for (const column of Object.values(this.tables.rows)) column.truncate(rowCut);
-      for (const column of Object.values(this.tables.segments)) column.truncate(segmentCut);
-      for (const column of Object.values(this.tables.events)) column.truncate(eventCut);
+      const cuts = this._cuts(tickFrom);
+      stable = this._sameTick(chunk, tickFrom, cuts);
+      for (const [name, columns] of Object.entries(this.tables)) {
+        for (const column of Object.values(columns)) column.truncate(cuts[name]);
+      }
     }
-    const rowBase = this.count("rows");
-    const segmentBase = this.count("segments");
+    // A chunk's indexes count from its own first rows: add what is held before them.
+    const bases = {};
+    for (const name of Object.keys(this.tables)) bases[name] = this.count(name);
     for (const [table, columns] of Object.entries(this.tables)) {
+      if (!chunk[table]) continue;
+      const index = this.declarations[table].index;
       for (const [name, column] of Object.entries(columns)) {
-        let add = 0;
-        if (table === "frames" && name === "start") add = rowBase;
-        if (table === "events" && name === "mark") add = segmentBase;
-        column.append(chunk[table][name], add);
+        column.append(chunk[table][name], name in index ? bases[index[name]] : 0);
       }
     }
     this.names = chunk.names;
@@ -171,40 +205,38 @@ export class PlayerRecording {
     return { accepted: true, stable, needFrom: null };
   }
 
-  /** Whether the chunk's records of `tick` (its first tick) equal those held. */
+  /**
+   * Whether the chunk's records of `tick` (its first tick) equal those held: every table of
+   * ticks but for its ticks and indexes, and the rows those number (a frame's rows).
+   */
   _sameTick(chunk, tick, cuts) {
-    const held = {
-      segments: this._tail("segments", cuts.segmentCut),
-      events: this._tail("events", cuts.eventCut),
-      frames: this._tail("frames", cuts.frameCut),
-    };
-    const ofTick = (columns, ticks) => {
-      const stop = upperBound(ticks, ticks.length, tick);
+    const ofTick = (columns, stop) => {
       const out = {};
       for (const [name, values] of Object.entries(columns)) out[name] = values.subarray(0, stop);
       return out;
     };
-    const heldSegments = ofTick(held.segments, held.segments.tick);
-    const newSegments = ofTick(chunk.segments, chunk.segments.tick);
-    const segmentNames = ["turtle", "start_tick", "x0", "y0", "x1", "y1", "color", "width"];
-    if (!sameValues(heldSegments, newSegments, segmentNames)) return false;
-    const heldEvents = ofTick(held.events, held.events.tick);
-    const newEvents = ofTick(chunk.events, chunk.events.tick);
-    if (!sameValues(heldEvents, newEvents, ["kind", "turtle", "value"])) return false;
-    const heldFrameCount = upperBound(held.frames.tick, held.frames.tick.length, tick);
-    const newFrameCount = upperBound(chunk.frames.tick, chunk.frames.tick.length, tick);
-    if (heldFrameCount !== newFrameCount) return false;
-    if (heldFrameCount === 0) return true;
-    // Compare the rows of the frames of that tick.
-    const heldRows = this._tail("rows", cuts.rowCut);
-    const heldStop = heldFrameCount < held.frames.tick.length ? held.frames.start[heldFrameCount] - cuts.rowCut : heldRows.turtle.length;
-    const newStop = newFrameCount < chunk.frames.tick.length ? chunk.frames.start[newFrameCount] : chunk.rows.turtle.length;
-    const pick = (columns, stop) => {
-      const out = {};
-      for (const [name, values] of Object.entries(columns)) out[name] = values.subarray(0, stop);
-      return out;
-    };
-    return sameValues(pick(heldRows, heldStop), pick(chunk.rows, newStop), Object.keys(WIRE_TABLES.rows));
+    for (const [table, declared] of Object.entries(this.declarations)) {
+      if (!declared.ticked) continue;
+      const held = this._tail(table, cuts[table]);
+      const fresh = chunk[table];
+      const heldCount = upperBound(held.tick, held.tick.length, tick);
+      const freshCount = fresh ? upperBound(fresh.tick, fresh.tick.length, tick) : 0;
+      if (heldCount !== freshCount) return false;
+      if (heldCount === 0) continue;
+      const compared = Object.keys(declared.columns).filter((name) => name !== "tick" && !(name in declared.index));
+      if (!sameValues(ofTick(held, heldCount), ofTick(fresh, freshCount), compared)) return false;
+      for (const [column, numbered] of Object.entries(declared.index)) {
+        if (this.declarations[numbered].ticked) continue;
+        const heldRows = this._tail(numbered, cuts[numbered]);
+        // A table's rows of the tick run to the index of its next row (or to the end).
+        const stopOf = (columns, count, base, whole) => (count < columns[column].length ? columns[column][count] - base : whole);
+        const heldStop = stopOf(held, heldCount, cuts[numbered], this.count(numbered) - cuts[numbered]);
+        const freshStop = stopOf(fresh, freshCount, 0, Object.values(chunk[numbered])[0].length);
+        const names = Object.keys(this.declarations[numbered].columns);
+        if (!sameValues(ofTick(heldRows, heldStop), ofTick(chunk[numbered], freshStop), names)) return false;
+      }
+    }
+    return true;
   }
 
   // --- queries (as in recording.py) -----------------------------------------------------
@@ -246,7 +278,7 @@ export class PlayerRecording {
     for (let index = stop - 1; index >= 0; index -= 1) {
       if (events.kind.data[index] === EVENT_KINDS.background) return events.value.data[index];
     }
-    return WHITE;
+    return PAGE_COLOR;
   }
 
   /** Give the recorded observer at `tick`: a turtle index, or -1 for the page. */

@@ -5,8 +5,11 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
+
+import mwturtle
 
 STAGES = [
     "mwturtle.language",
@@ -16,18 +19,12 @@ STAGES = [
     "mwturtle.views",
     "mwturtle.notebook",
 ]
-# Modules of a stage: its package, or for one-module stages the module and its helpers.
-MEMBERS = {
-    "mwturtle.recording": ("mwturtle.recording", "mwturtle.recording_schema", "mwturtle.columns"),
-}
-
-
 # What to import to load a stage's code (its package files may be nearly empty).
 ENTRY_POINTS = {
     "mwturtle.language": ("mwturtle.language.compiler", "mwturtle.language.forms"),
     "mwturtle.runtime": ("mwturtle.runtime.interpreter",),
     "mwturtle.world": ("mwturtle.world.world", "mwturtle.world.vocabulary"),
-    "mwturtle.recording": ("mwturtle.recording",),
+    "mwturtle.recording": ("mwturtle.recording.recording", "mwturtle.recording.chunk"),
     "mwturtle.views": ("mwturtle.views.png", "mwturtle.views.svg"),
 }
 
@@ -46,8 +43,7 @@ def loaded_after_import(modules: tuple[str, ...]) -> set[str]:
 
 def stage_of(module: str) -> int | None:
     for index, stage in enumerate(STAGES):
-        members = MEMBERS.get(stage, (stage,))
-        if any(module == member or module.startswith(member + ".") for member in members):
+        if module == stage or module.startswith(stage + "."):
             return index
     return None
 
@@ -61,3 +57,15 @@ def test_a_stage_loads_nothing_to_its_right(stage: str) -> None:
         if (stage_of(module) or 0) > position
     }
     assert later == set()
+
+
+# Top-level modules outside the stages: what every stage may raise, and what wires them up.
+OUTSIDE_THE_STAGES = {"__init__", "__main__", "cli", "errors", "project"}
+
+
+def test_every_module_is_in_a_stage() -> None:
+    package = Path(mwturtle.__file__).parent
+    loose = {path.stem for path in package.glob("*.py")} - OUTSIDE_THE_STAGES
+    folders = {f"mwturtle.{path.parent.name}" for path in package.glob("*/__init__.py")}
+    assert loose == set(), "a top-level module that is no stage's"
+    assert folders == set(STAGES)

@@ -7,9 +7,10 @@ import struct
 import numpy as np
 import pytest
 
-from mwturtle.columns import Columns
 from mwturtle.recording import SCHEMA_VERSION, Recording
-from mwturtle.recording_schema import EVENT_KINDS, HEADER, MAGIC, WIRE_TABLES, decode
+from mwturtle.recording.chunk import HEADER, MAGIC, WIRE_TABLES, decode
+from mwturtle.recording.columns import Columns
+from mwturtle.recording.tables import EVENT_KINDS
 from mwturtle.world.frames import Pose
 
 

@@ -20,6 +20,7 @@ from pathlib import Path
 # Dependency order: each module imports only modules before it.
 MODULES = (
     "colors.js",
+    "tables.js",
     "decode.js",
     "recording.js",
     "observer.js",

@@ -26,6 +26,9 @@ from numbers import Real
 FAMILY_COUNT = 14
 COLOR_COUNT = 10 * FAMILY_COUNT  # numbers wrap modulo 140
 PURE_SHADE = 5
+# The page's colour (white) until `setbg` paints it: the world's, the recording's and the
+# player's (js/tables.js is generated from it).
+PAGE_COLOR = 9.0
 
 # The pure colour (shade 5) of each family, by family number.
 FAMILIES: tuple[tuple[str, tuple[int, int, int]], ...] = (

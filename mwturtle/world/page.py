@@ -15,14 +15,13 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-import numpy as np
-
 from ..errors import LogoError
 from ..language.values import show_form
 from ..runtime.scheduler import Scheduler
-from .colors import color_number
+from .colors import PAGE_COLOR, color_number
 from .dynamics import Dynamics
 from .frames import IDENTITY, Pose
+from .trail import start_tick
 from .turtle import PEN_ERASE, Turtle
 
 # Rows held before they are written out to the recording in one go.
@@ -39,7 +38,6 @@ REACH = 1e38
 MOST_CROSSINGS = 10_000
 PAGE_MODES = ("window", "wrap", "fence")
 DEFAULT_WIDTH, DEFAULT_HEIGHT = 640, 480
-WHITE = 9.0
 # New turtles whose name is not a colour take these colours in turn.
 TURTLE_COLORS = (15.0, 105.0, 55.0, 25.0, 115.0, 85.0, 125.0, 35.0)
 
@@ -61,7 +59,7 @@ class Page:
         self.tick = 0
         self.timer_zero = 0
         self.mode = "window"
-        self.background = WHITE
+        self.background = PAGE_COLOR
         self.observer: Turtle | None = None
         # Who the running code talks to on this page, and the last turtle talked to.
         self.current: Turtle | None = None
@@ -74,9 +72,10 @@ class Page:
         # values given from Python when the clock first leaves zero.
         self.dynamics: Dynamics | None = Dynamics(runtime)
         # What the ticks drew and left, held here and written out in bulk (`flush`): one
-        # numpy append per many ticks instead of several per tick.
+        # numpy append per many ticks instead of several per tick. The rows' values are in
+        # the order of the recording's columns (`Recording.add_tick_rows`).
         self._segments: list[tuple[int, int, int, float, float, float, float, float, float]] = []
-        self._frames: list[tuple[int, int, float, float, float, bool, float, float]] = []
+        self._frames: list[tuple[int, int, float, float, float, float, float, bool]] = []
         self._last_state: tuple | None = None
         self._frame_tick = -1
         self._frame_positions: dict[int, tuple[float, float]] = {}
@@ -189,10 +188,8 @@ class Page:
             return
         color = self.background if turtle.pen == PEN_ERASE else turtle.color
         tick = self.tick
-        # A move that starts where the last tick left the turtle began with this tick: its
-        # start belongs to that tick (the observer transform maps it with that tick's pose).
-        continues = self._frame_tick < tick and self._frame_positions.get(turtle.index) == start
-        start_tick = tick - 1 if continues else tick
+        at_latest = self._frame_positions.get(turtle.index) == start
+        started = start_tick(tick, self._frame_tick, at_latest)
         pieces = (
             self._wrapped_pieces(start, end)
             if self.mode == "wrap" and turtle.carrier is None
@@ -200,7 +197,7 @@ class Page:
         )
         for piece_start, piece_end in pieces:
             self._segments.append(
-                (tick, start_tick, turtle.index, *piece_start, *piece_end, color, turtle.pen_size)
+                (tick, started, turtle.index, *piece_start, *piece_end, color, turtle.pen_size)
             )
         if len(self._segments) > FLUSH_ROWS:
             # A long loop in one cell draws within one tick: keep the buffer bounded too.
@@ -346,8 +343,8 @@ class Page:
         for turtle in self.turtles.values():
             pose = turtle.page_pose()
             state.append(
-                (turtle.index, pose.x, pose.y, pose.heading, turtle.visible, turtle.size,
-                 turtle.color)
+                (turtle.index, pose.x, pose.y, pose.heading, turtle.size, turtle.color,
+                 turtle.visible)
             )
         state_tuple = tuple(state)
         if state_tuple == self._last_state and self._frame_tick >= 0:
@@ -367,19 +364,7 @@ class Page:
         """Writes what the page holds into its recording, in one bulk append."""
         if not self._segments and not self._frames:
             return
-        segment_names = ("tick", "start_tick", "turtle", "x0", "y0", "x1", "y1", "color", "width")
-        frame_names = ("tick", "turtle", "x", "y", "heading", "visible", "size", "color")
-        segments = _columns(segment_names, self._segments)
-        frames = _columns(frame_names, self._frames)
         # Forgotten only once written: a batch the recording refuses is still here.
-        self._recording.add_ticks(segments, frames)
+        self._recording.add_tick_rows(self._segments, self._frames)
         self._segments.clear()
         self._frames.clear()
-
-
-def _columns(names: tuple[str, ...], rows: list[tuple]) -> dict[str, np.ndarray]:
-    """Gives rows of values as named numpy columns (none at all for no rows)."""
-    if not rows:
-        return {}
-    columns = zip(*rows, strict=True)
-    return {name: np.asarray(values) for name, values in zip(names, columns, strict=True)}

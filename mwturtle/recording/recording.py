@@ -1,167 +1,52 @@
 """The recording: what happened on a page, tick by tick — the one source every view draws from.
 
-Three append-only tables (numpy columns, see `docs/recording.md` for the schema):
+Version 1's four tables (numpy columns, declared in `tables.py`; see `docs/recording.md`):
 
-* **frames**: at the end of a tick, the page pose, visibility, size and colour of every live
-  turtle. A frame equal to the previous one is not stored again, so a still page costs nothing;
-  the state at tick t is the latest frame at or before t.
+* **frames** and their **rows**: at the end of a tick, the page pose, visibility, size and
+  colour of every live turtle. A frame equal to the previous one is not stored again, so a
+  still page costs nothing; the state at tick t is the latest frame at or before t.
 * **segments**: trail segments in page coordinates, each with the tick it was drawn in, the
   tick its start point was reached (for the observer transform), the turtle, colour, width.
-* **events**: new turtle, removed turtle, clean, observer change; each remembers how many
-  segments were drawn before it, so a clean erases exactly what came before it in its tick.
+* **events**: new turtle, removed turtle, clean, observer change, background; each remembers
+  how many segments were drawn before it, so a clean erases exactly what came before it in
+  its tick.
 
-Ticks never go backwards. Memory is bounded by `max_segments`, `max_frame_rows` and
-`max_events`: past any, the oldest ticks are forgotten as a whole and the `horizon` moves
-forward.
+A recording may hold further tables, declared like these (`add_records`, `records`).
+Ticks never go backwards. Memory is bounded per table (`store.py`): past a bound, the oldest
+ticks are forgotten as a whole and the `horizon` moves forward.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 
-from .columns import Columns
-from .recording_schema import (
-    EVENT_COLUMNS,
-    EVENT_KINDS,
-    FRAME_COLUMNS,
-    PAGE,
-    ROW_COLUMNS,
-    SCHEMA_VERSION,
-    SEGMENT_COLUMNS,
-    WHITE,
-    Chunk,
-    Events,
-    Frame,
-    Segments,
-    decode,
-    encode,
+from ..world.colors import PAGE_COLOR
+from ..world.frames import Pose
+from ..world.trail import start_tick as start_tick_rule
+from .chunk import Chunk, decode, encode
+from .results import Events, Frame, Segments
+from .store import (
+    DEFAULT_MAX_EVENTS,
+    DEFAULT_MAX_FRAME_ROWS,
+    DEFAULT_MAX_SEGMENTS,
+    RecordStore,
+    check_finite,
+    columns_of,
+    registered,
 )
-from .world.frames import Pose
+from .tables import EVENT_KINDS, EVENTS, PAGE, ROWS, SEGMENTS, VERSION_1_TABLES
 
-__all__ = ["SCHEMA_VERSION", "Events", "Frame", "Recording", "Segments"]
-
-DEFAULT_MAX_SEGMENTS = 2**21  # 2 097 152 segments, 36 bytes each: about 75 MB
-DEFAULT_MAX_FRAME_ROWS = 2**21  # turtle-ticks, 25 bytes each: about 52 MB
-DEFAULT_MAX_EVENTS = 2**18  # 262 144 events, 28 bytes each: about 7 MB
-LARGEST_TICK = 2**31 - 1  # ticks are int32 on the wire
+# The columns of a frame's row as a live page hands them over: its tick, then the rows'.
+TICK_ROW_COLUMNS = ("tick", *ROWS.names)
 
 
-def _check_fits(what: str, columns: Sequence[ArrayLike]) -> None:
-    """Raise ValueError unless every value is finite as the float32 the columns store."""
-    with np.errstate(over="ignore", invalid="ignore"):
-        values = np.asarray(np.stack([np.asarray(c, np.float64) for c in columns]), np.float32)
-    if not np.all(np.isfinite(values)):
-        raise ValueError(f"{what} with values that are not finite float32 numbers")
-
-
-class Recording:
+class Recording(RecordStore):
     """The append-only record of a page: frames, trail segments and events, per tick."""
 
-    def __init__(
-        self,
-        *,
-        page_width: float = 640.0,
-        page_height: float = 480.0,
-        max_segments: int = DEFAULT_MAX_SEGMENTS,
-        max_frame_rows: int = DEFAULT_MAX_FRAME_ROWS,
-        max_events: int = DEFAULT_MAX_EVENTS,
-    ) -> None:
-        if min(max_segments, max_frame_rows, max_events) < 4:
-            raise ValueError("max_segments, max_frame_rows and max_events must be at least 4")
-        self.page_width = float(page_width)
-        self.page_height = float(page_height)
-        self.max_segments = max_segments
-        self.max_frame_rows = max_frame_rows
-        self.max_events = max_events
-        self._names: list[str] = []
-        self._segments = Columns(SEGMENT_COLUMNS)
-        self._frames = Columns(FRAME_COLUMNS)
-        self._rows = Columns(ROW_COLUMNS)
-        self._events = Columns(EVENT_COLUMNS)
-        self._last_tick = 0
-        self._horizon = 0
-        self._dropped_segments = 0
-        self._dropped_rows = 0
-        self._dropped_events = 0
-        # Each turtle's position in the latest frame (NaN when absent): where a move that
-        # starts this tick starts from.
-        self._latest_x = np.empty(0, np.float32)
-        self._latest_y = np.empty(0, np.float32)
-
-    def __repr__(self) -> str:
-        return (
-            f"Recording(turtles={len(self._names)}, ticks={self._horizon}..{self._last_tick}, "
-            f"frames={self._frames.length}, segments={self._segments.length}, "
-            f"events={self._events.length})"
-        )
-
-    # --- what it holds ----------------------------------------------------------------
-
-    @property
-    def last_tick(self) -> int:
-        """Give the latest tick anything was recorded at (0 for a new recording)."""
-        return self._last_tick
-
-    @property
-    def horizon(self) -> int:
-        """Give the earliest tick still described: everything before it was forgotten."""
-        return self._horizon
-
-    @property
-    def turtle_names(self) -> tuple[str, ...]:
-        """Give the name of every turtle ever added, by index."""
-        return tuple(self._names)
-
-    @property
-    def segment_count(self) -> int:
-        """Give how many trail segments are held (not counting forgotten ones)."""
-        return self._segments.length
-
-    @property
-    def dropped_segments(self) -> int:
-        """Give how many trail segments the memory bound has forgotten so far."""
-        return self._dropped_segments
-
-    @property
-    def dropped_events(self) -> int:
-        """Give how many events the memory bound has forgotten so far."""
-        return self._dropped_events
-
-    @property
-    def frame_count(self) -> int:
-        """Give how many distinct frames are held."""
-        return self._frames.length
-
-    @property
-    def nbytes(self) -> int:
-        """Give the memory held by the tables, spare capacity included."""
-        tables = (self._segments, self._frames, self._rows, self._events)
-        return sum(table.nbytes for table in tables)
-
-    def index_of(self, name: str) -> int:
-        """Give the index of the newest turtle called `name` (case-insensitive)."""
-        wanted = name.casefold()
-        for index in range(len(self._names) - 1, -1, -1):
-            if self._names[index].casefold() == wanted:
-                return index
-        raise ValueError(f"no turtle called {name!r}")
-
     # --- appending --------------------------------------------------------------------
-
-    def _checked_tick(self, tick: int | None) -> int:
-        tick = self._last_tick if tick is None else int(tick)
-        if tick < self._last_tick:
-            raise ValueError(f"tick {tick} is before the last recorded tick {self._last_tick}")
-        if tick > LARGEST_TICK:
-            raise ValueError(f"tick {tick} does not fit in 32 bits")
-        return tick
-
-    def _checked_turtles(self, turtles: NDArray) -> None:
-        if turtles.size and (turtles.min() < 0 or turtles.max() >= len(self._names)):
-            raise ValueError(f"unknown turtle index in {turtles.tolist()}")
 
     def add_turtle(self, name: str, tick: int | None = None) -> int:
         """Give the index of a new turtle, recording a "new" event (default: at the last tick)."""
@@ -169,12 +54,6 @@ class Recording:
         index = self._add_name(name)
         self.add_event(tick, "new", turtle=index)
         return index
-
-    def _add_name(self, name: str) -> int:
-        self._names.append(str(name))
-        self._latest_x = np.append(self._latest_x, np.float32(np.nan))
-        self._latest_y = np.append(self._latest_y, np.float32(np.nan))
-        return len(self._names) - 1
 
     def remove_turtle(self, index: int, tick: int | None = None) -> None:
         """Record that a turtle went away (its index is never reused)."""
@@ -195,11 +74,11 @@ class Recording:
             "tick": tick,
             "kind": EVENT_KINDS[kind],
             "turtle": turtle,
-            "mark": self._dropped_segments + self._segments.length,
+            "mark": self._dropped["segments"] + self._segments.length,
             "value": value,
         }
         if self._events.length and all(
-            self._events.value(name, -1) == event[name] for name in EVENT_COLUMNS
+            self._events.value(name, -1) == event[name] for name in EVENTS.names
         ):
             return  # the same as the latest event (`repeat 50 [clean]`): it says nothing new
         self._make_room_for_events(tick)
@@ -225,13 +104,13 @@ class Recording:
         tick = self._checked_tick(tick)
         if not 0 <= turtle < len(self._names):
             raise ValueError(f"unknown turtle index {turtle}")
-        _check_fits("a segment", [[x0, y0, x1, y1, color, width]])
+        check_finite("a segment", [[x0, y0, x1, y1, color, width]])
         if start_tick is None:
             start_tick = int(self._default_start_tick(tick, turtle, x0, y0))
         self._last_tick = tick
-        self._make_room_for_segments(1, tick)
+        self._make_room("segments", 1, tick)
         row = (tick, start_tick, turtle, x0, y0, x1, y1, color, width)
-        self._segments.append(dict(zip(SEGMENT_COLUMNS, row, strict=True)))
+        self._segments.append(dict(zip(SEGMENTS.names, row, strict=True)))
 
     def add_segments(  # noqa: PLR0917 - the columns of a segment, in schema order
         self,
@@ -256,12 +135,12 @@ class Recording:
         count = len(columns["x0"])
         turtles = columns["turtle"].astype(np.int64)
         self._checked_turtles(turtles)
-        _check_fits("segments", list(arrays[1:]))
+        check_finite("segments", list(arrays[1:]))
         if start_tick is None:
             start_tick = self._default_start_tick(tick, turtles, columns["x0"], columns["y0"])
         self._last_tick = tick
         columns["start_tick"] = np.broadcast_to(start_tick, (count,))
-        skipped = self._make_room_for_segments(count, tick)
+        skipped = self._make_room("segments", count, tick)
         kept = {name: values[skipped:] for name, values in columns.items()}
         self._segments.extend(count - skipped, {**kept, "tick": tick})
 
@@ -272,18 +151,12 @@ class Recording:
         x0: float | NDArray[np.floating],
         y0: float | NDArray[np.floating],
     ) -> NDArray[np.int64]:
-        """Give the tick each segment's start point was reached (scalars or arrays).
-
-        A segment that starts where the latest frame, of an earlier tick, left its turtle is
-        a move that began as this tick began: its start belongs to the previous tick. Any
-        other start was reached during this tick.
-        """
-        continues = (
-            (np.float32(x0) == self._latest_x[turtle])
-            & (np.float32(y0) == self._latest_y[turtle])
-            & (self._frame_tick(-1) < tick)
+        """Give the tick each segment's start point was reached (scalars or arrays), by the
+        world's rule (`world/trail.py`), from the latest frame's float32 positions."""
+        at_latest = (np.float32(x0) == self._latest_x[turtle]) & (
+            np.float32(y0) == self._latest_y[turtle]
         )
-        return np.where(continues, tick - 1, tick)
+        return np.asarray(start_tick_rule(tick, self._frame_tick(-1), at_latest))
 
     def add_frame(  # noqa: PLR0917 - the columns of a frame row, in schema order
         self,
@@ -313,7 +186,7 @@ class Recording:
             return array
 
         floats = [column(values, np.float64) for values in (x, y, heading, size, color)]
-        _check_fits("a frame", floats)
+        check_finite("a frame", floats)
         headings = np.mod(floats[2], 360.0).astype(np.float32)
         row = {
             "turtle": turtles,
@@ -332,13 +205,15 @@ class Recording:
         if self._same_as_latest_frame(row):
             return False
         self._make_room_for_rows(count, tick)
-        start = self._dropped_rows + self._rows.length
+        start = self._dropped["rows"] + self._rows.length
         self._frames.append({"tick": tick, "start": start})
         self._rows.extend(count, row)
         self._remember_latest_frame(row["turtle"], row["x"], row["y"])
         return True
 
-    def add_ticks(self, segments: dict[str, ArrayLike], frames: dict[str, ArrayLike]) -> None:
+    def add_ticks(
+        self, segments: Mapping[str, ArrayLike], frames: Mapping[str, ArrayLike]
+    ) -> None:
         """Record many ticks at once, as a live page writes them out: `segments` holds the
         segment columns with a `tick` and a `start_tick` for each; `frames` holds a `tick`
         per row plus the frame-row columns, one frame per distinct tick, ticks rising.
@@ -365,10 +240,10 @@ class Recording:
         if segment_count:
             self._checked_turtles(segment_columns["turtle"])
             names = ("x0", "y0", "x1", "y1", "color", "width")
-            _check_fits("segments", [segment_columns[name] for name in names])
+            check_finite("segments", [segment_columns[name] for name in names])
         if row_count:
             self._checked_turtles(frame_columns["turtle"])
-            _check_fits(
+            check_finite(
                 "frames",
                 [frame_columns[name] for name in ("x", "y", "heading", "size", "color")],
             )
@@ -381,7 +256,7 @@ class Recording:
             frame_ticks = frame_columns["tick"]
             boundaries = np.flatnonzero(np.diff(frame_ticks)) + 1
             starts = np.concatenate(([0], boundaries))
-            base = self._dropped_rows + self._rows.length
+            base = self._dropped["rows"] + self._rows.length
             self._frames.extend(
                 len(starts), {"tick": frame_ticks[starts], "start": base + starts}
             )
@@ -398,6 +273,12 @@ class Recording:
                 frame_columns["y"][tail].astype(np.float32),
             )
         self._last_tick = max(self._last_tick, last)
+
+    def add_tick_rows(self, segments: Sequence[tuple], frames: Sequence[tuple]) -> None:
+        """Record many ticks at once from rows of values, as a live page holds them: each
+        segment in the order of the segments' columns, each frame row its tick then the
+        rows' columns (`TICK_ROW_COLUMNS`), one frame per distinct tick, ticks rising."""
+        self.add_ticks(columns_of(SEGMENTS.names, segments), columns_of(TICK_ROW_COLUMNS, frames))
 
     def _add_ticks_one_by_one(
         self, segments: dict[str, NDArray], frames: dict[str, NDArray]
@@ -431,14 +312,6 @@ class Recording:
                     frames["color"][rows],
                 )
 
-    def _remember_latest_frame(
-        self, turtles: NDArray, x: NDArray, y: NDArray, first_row: int = 0
-    ) -> None:
-        self._latest_x[:] = np.nan
-        self._latest_y[:] = np.nan
-        self._latest_x[turtles[first_row:]] = x[first_row:]
-        self._latest_y[turtles[first_row:]] = y[first_row:]
-
     def _same_as_latest_frame(self, row: dict[str, NDArray]) -> bool:
         if self._frames.length == 0:
             return False
@@ -448,121 +321,7 @@ class Recording:
             for name, values in row.items()
         )
 
-    # --- the memory bound -------------------------------------------------------------
-
-    def _make_room_for_segments(self, incoming: int, tick: int) -> int:
-        """Forget the oldest ticks so `incoming` more segments of `tick` fit the bound.
-
-        Gives how many of the incoming segments (the oldest) to skip: only when one tick
-        draws more than the bound by itself.
-        """
-        held = self._segments.length
-        if held + incoming <= self.max_segments:
-            return 0
-        # Down to 3/4 of the bound, so the copying is amortised over many appends.
-        target = (self.max_segments * 3) // 4
-        excess = held + incoming - target
-        ticks = self._segments.column("tick")
-        horizon = int(ticks[excess - 1]) + 1 if excess <= held else tick + 1
-        if horizon <= tick:
-            self._forget_before(horizon)
-            return 0
-        # This tick alone is over the budget: keep its newest segments.
-        self._forget_before(tick)
-        held = self._segments.length
-        gone = min(held, held + incoming - target)
-        self._segments.drop_front(gone)
-        skipped = max(0, incoming - target)
-        self._dropped_segments += gone + skipped
-        return skipped
-
-    def _make_room_for_rows(self, incoming: int, tick: int) -> None:
-        """Forget the oldest ticks so a frame of `incoming` rows fits the bound (the frame in
-        force is always kept)."""
-        if self._rows.length + incoming <= self.max_frame_rows or self._frames.length < 2:
-            return  # (the latest frame is always kept: with one, there is nothing to forget)
-        excess = self._rows.length + incoming - (self.max_frame_rows * 3) // 4
-        starts = self._frames.column("start") - self._dropped_rows
-        frame = int(np.searchsorted(starts, excess - 1, "right")) - 1
-        # Frames up to that one go: the next one (or the new one) becomes the oldest.
-        self._forget_before(self._frame_tick(frame + 1) if frame + 1 < len(starts) else tick)
-
-    def _make_room_for_events(self, tick: int) -> None:
-        """Forget the oldest ticks so one more event of `tick` fits the bound; a tick with
-        more events than the bound by itself keeps its newest (its older cleans are
-        superseded by the later ones anyway)."""
-        held = self._events.length
-        if held < self.max_events:
-            return
-        # Down to 3/4 of the bound, with room for the two events in force that stay.
-        excess = held + 3 - (self.max_events * 3) // 4
-        if excess <= held:
-            horizon = int(self._events.value("tick", excess - 1)) + 1
-            if horizon <= tick:
-                self._forget_before(horizon)
-                return
-        self._forget_before(tick)
-        held = self._events.length
-        self._forget_events(min(held, held + 3 - (self.max_events * 3) // 4))
-
-    def _forget_events(self, stop: int) -> None:
-        """Forget the events [0, stop), except the last observer and background events among
-        them: they are still in force after."""
-        if stop <= 0:
-            return
-        kinds = self._events.column("kind", 0, stop)
-        kept = [
-            int(found[-1])
-            for kind in ("observer", "background")
-            if len(found := np.flatnonzero(kinds == EVENT_KINDS[kind]))
-        ]
-        rows = np.concatenate((sorted(kept), np.arange(stop, self._events.length))).astype(int)
-        columns = {name: self._events.column(name)[rows] for name in EVENT_COLUMNS}
-        self._events = Columns(EVENT_COLUMNS)
-        self._events.extend(len(rows), columns)
-        self._dropped_events += stop - len(kept)
-
-    def _forget_before(self, horizon: int) -> None:
-        """Forget the segments and frames of ticks before `horizon`, keeping the frame in
-        force at the horizon."""
-        if horizon <= self._horizon:
-            return
-        gone = int(np.searchsorted(self._segments.column("tick"), horizon, "left"))
-        self._segments.drop_front(gone)
-        self._dropped_segments += gone
-        in_force = self._frame_index(horizon)
-        if in_force > 0:
-            rows_gone = int(self._frames.value("start", in_force)) - self._dropped_rows
-            self._frames.drop_front(in_force)
-            self._rows.drop_front(rows_gone)
-            self._dropped_rows += rows_gone
-        # Events before the horizon go too, but the observer and background in force there.
-        self._forget_events(int(np.searchsorted(self._events.column("tick"), horizon, "left")))
-        self._horizon = horizon
-
     # --- queries ----------------------------------------------------------------------
-
-    def _tick_range(self, table: Columns, tick_from: int, tick_to: int | None) -> tuple[int, int]:
-        """Give the rows [start, stop) of `table` whose tick is in [tick_from, tick_to]."""
-        ticks = table.column("tick")
-        tick_to = self._last_tick if tick_to is None else tick_to
-        start = int(np.searchsorted(ticks, tick_from, "left"))
-        return start, max(start, int(np.searchsorted(ticks, tick_to, "right")))
-
-    def _frame_tick(self, frame: int) -> int:
-        return int(self._frames.value("tick", frame)) if self._frames.length else -1
-
-    def _frame_index(self, tick: int) -> int:
-        """Give the index of the frame in force at `tick` (the latest at or before), or -1."""
-        return int(np.searchsorted(self._frames.column("tick"), tick, "right")) - 1
-
-    def _row_range(self, frame: int) -> tuple[int, int]:
-        start = self._frames.value("start", frame) - self._dropped_rows
-        if frame + 1 < self._frames.length:
-            stop = self._frames.value("start", frame + 1) - self._dropped_rows
-        else:
-            stop = self._rows.length
-        return int(start), int(stop)
 
     def frame_at(self, tick: int | None = None) -> Frame:
         """Give the state of the live turtles at `tick` (default: the last tick)."""
@@ -583,7 +342,7 @@ class Recording:
 
     def _segment_slice(self, start: int, stop: int) -> Segments:
         return Segments(
-            **{name: self._segments.column(name, start, stop) for name in SEGMENT_COLUMNS}
+            **{name: self._segments.column(name, start, stop) for name in SEGMENTS.names}
         )
 
     def segments(self, tick_from: int = 0, tick_to: int | None = None) -> Segments:
@@ -598,14 +357,14 @@ class Recording:
         clean = self._last_event(EVENT_KINDS["clean"], tick)
         start = 0
         if clean is not None:
-            start = max(int(self._events.value("mark", clean)) - self._dropped_segments, 0)
+            start = max(int(self._events.value("mark", clean)) - self._dropped["segments"], 0)
         return self._segment_slice(min(start, stop), stop)
 
     def events(self, tick_from: int = 0, tick_to: int | None = None) -> Events:
         """Give the events of ticks [tick_from, tick_to]; `mark` counts held segments."""
         start, stop = self._tick_range(self._events, tick_from, tick_to)
         column = self._events.column
-        marks = np.maximum(column("mark", start, stop) - self._dropped_segments, 0)
+        marks = np.maximum(column("mark", start, stop) - self._dropped["segments"], 0)
         return Events(
             tick=column("tick", start, stop),
             kind=column("kind", start, stop),
@@ -632,7 +391,7 @@ class Recording:
         event = self._last_event(
             EVENT_KINDS["background"], self._last_tick if tick is None else tick
         )
-        return WHITE if event is None else float(self._events.value("value", event))
+        return PAGE_COLOR if event is None else float(self._events.value("value", event))
 
     def page_pose_of(self, turtle: int, tick: int | None = None) -> Pose | None:
         """Give a turtle's page pose at `tick`, or None if it was not alive then."""
@@ -654,7 +413,7 @@ class Recording:
         rows = np.flatnonzero(self._rows.column("turtle") == turtle)
         if not len(rows):
             return None
-        starts = self._frames.column("start") - self._dropped_rows
+        starts = self._frames.column("start") - self._dropped["rows"]
         frame_of_row = np.searchsorted(starts, rows, "right") - 1
         in_force = np.searchsorted(self._frames.column("tick"), ticks, "right") - 1
         # The latest frame holding the turtle, at or before the frame in force.
@@ -672,13 +431,28 @@ class Recording:
         The layout is in docs/recording.md; `Recording.from_bytes` reads it back.
         """
         tick_to = self._last_tick if tick_to is None else min(tick_to, self._last_tick)
-        first, last = self._tick_range(self._frames, tick_from, tick_to)
-        first_row = self._row_range(first)[0] if first < last else 0
-        stop_row = self._row_range(last - 1)[1] if first < last else 0
-        first_segment, stop_segment = self._tick_range(self._segments, tick_from, tick_to)
-        segments = self._segment_slice(first_segment, stop_segment)
-        events = self.events(tick_from, tick_to)
-        starts = self._frames.column("start", first, last) - self._dropped_rows - first_row
+        ranges = {
+            table.name: self._tick_range(self._tables[table.name], tick_from, tick_to)
+            for table in self.tables
+            if table.ticked
+        }
+        first, last = ranges["frames"]
+        ranges["rows"] = (
+            (self._row_range(first)[0], self._row_range(last - 1)[1]) if first < last else (0, 0)
+        )
+        wire: dict[str, dict[str, NDArray]] = {}
+        for table in self.tables:
+            start, stop = ranges[table.name]
+            stored = self._tables[table.name]
+            columns = {name: stored.column(name, start, stop) for name in table.names}
+            # An index is absolute in memory; on the wire it counts from the chunk's first row
+            # of the table it numbers (a clean before the chunk's segments marks 0).
+            for name, of in table.indexes.items():
+                first_row, stop_row = ranges[of]
+                base = self._dropped[of] + first_row
+                columns[name] = np.clip(columns[name] - base, 0, stop_row - first_row)
+            wire[table.name] = columns
+        further = self.tables[len(VERSION_1_TABLES) :]
         chunk = Chunk(
             tick_from=tick_from,
             tick_to=tick_to,
@@ -686,13 +460,9 @@ class Recording:
             page_width=self.page_width,
             page_height=self.page_height,
             names=list(self._names),
-            frames={"tick": self._frames.column("tick", first, last), "start": starts},
-            rows={name: self._rows.column(name, first_row, stop_row) for name in ROW_COLUMNS},
-            segments={name: getattr(segments, name) for name in SEGMENT_COLUMNS},
-            events={
-                **{name: getattr(events, name) for name in EVENT_COLUMNS},
-                "mark": np.clip(events.mark - first_segment, 0, len(segments)),
-            },
+            **{table.name: wire[table.name] for table in VERSION_1_TABLES},
+            further_tables=further,
+            further={table.name: wire[table.name] for table in further},
         )
         return encode(chunk)
 
@@ -700,17 +470,22 @@ class Recording:
     def from_bytes(cls, data: bytes, **options: int) -> Recording:
         """Give a recording holding one chunk made by `to_bytes` (options as for `Recording`).
 
-        Raises ValueError for data that is not a chunk of this schema version.
+        The chunk's further tables are those of the registry when they match it, else as the
+        chunk declares them. Raises ValueError for data that is not a chunk of this schema
+        version.
         """
         chunk = decode(data)
         options.setdefault("max_segments", max(DEFAULT_MAX_SEGMENTS, chunk.count("segments")))
         options.setdefault("max_frame_rows", max(DEFAULT_MAX_FRAME_ROWS, chunk.count("rows")))
         options.setdefault("max_events", max(DEFAULT_MAX_EVENTS, chunk.count("events")))
-        recording = cls(page_width=chunk.page_width, page_height=chunk.page_height, **options)
+        tables = (*VERSION_1_TABLES, *registered(chunk.further_tables, chunk))
+        recording = cls(
+            page_width=chunk.page_width, page_height=chunk.page_height, tables=tables, **options
+        )
         for name in chunk.names:
             recording._add_name(name)
-        for table in ("frames", "rows", "segments", "events"):
-            getattr(recording, f"_{table}").extend(chunk.count(table), chunk.table(table))
+        for table in chunk.tables:
+            recording._tables[table.name].extend(chunk.count(table.name), chunk.table(table.name))
         if chunk.count("frames"):
             recording._remember_latest_frame(
                 chunk.rows["turtle"],

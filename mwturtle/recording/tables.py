@@ -1,0 +1,174 @@
+"""The recording's tables, declared as data: the one registry that the store, the chunk and the
+browser player all read.
+
+A table is named columns of one length; a column has a dtype in memory and one on the wire
+(they differ only for an index into another table: absolute in memory, counted from the
+chunk's first row of that table on the wire). `TABLES` is the registry. Its first four tables
+are those of schema version 1, at fixed places in every chunk; each further table is listed,
+with its declaration, in the chunk's header (`chunk.py`), so the player decodes it from the
+chunk alone. A new kind of recorded thing is one more `Table` here (or, for a test, in the
+`tables` given to a `Recording`): rows of a tick, appended with `Recording.add_records`.
+
+The player's copy of version 1's tables and of the constants it shares is generated from
+these (`javascript.py`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+# What the wire may hold: the dtypes a JavaScript typed array views directly.
+WIRE_DTYPES = ("u1", "i1", "<u2", "<i2", "<u4", "<i4", "<f4", "<f8")
+# Keys of a decoded chunk (in JS) that are not tables: no table may take these names.
+RESERVED_NAMES = frozenset(
+    {"names", "counts", "declarations", "tickFrom", "tickTo", "horizon", "pageWidth",
+     "pageHeight"}
+)
+EVENT_KINDS: dict[str, int] = {"new": 1, "remove": 2, "clean": 3, "observer": 4, "background": 5}
+PAGE = -1  # the observer value of the page frame
+
+
+@dataclass(frozen=True)
+class Column:
+    """One column: its name, its dtype in memory and, for an index, the table it counts."""
+
+    name: str
+    dtype: str
+    wire: str | None = None  # the dtype on the wire, when it is not `dtype`
+    counts: str | None = None  # the table whose rows this column numbers (an index)
+
+    @classmethod
+    def index(cls, name: str, of: str) -> Column:
+        """Give an index into table `of`: int64 in memory, uint32 counted per chunk on the wire."""
+        return cls(name, "<i8", "<u4", of)
+
+    @property
+    def wire_dtype(self) -> str:
+        """Give the column's dtype in a chunk."""
+        return self.wire or self.dtype
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table of the recording: its name, its columns in storage and wire order, and how many
+    rows it holds at most before the oldest ticks are forgotten (None: bounded by another)."""
+
+    name: str
+    columns: tuple[Column, ...]
+    max_rows: int | None = 2**18
+    doc: str = field(default="", compare=False)
+
+    def __post_init__(self) -> None:
+        names = [column.name for column in self.columns]
+        if not self.name.isidentifier() or self.name in RESERVED_NAMES:
+            raise ValueError(f"a table cannot be called {self.name!r}")
+        if not names or len(set(names)) != len(names):
+            raise ValueError(f"table {self.name!r} needs columns of distinct names")
+        for column in self.columns:
+            if column.wire_dtype not in WIRE_DTYPES:
+                wire = column.wire_dtype
+                raise ValueError(f"column {column.name!r} cannot be {wire} on the wire")
+            np.dtype(column.dtype)  # a TypeError for a dtype numpy does not know
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Give the column names, in order."""
+        return tuple(column.name for column in self.columns)
+
+    @property
+    def dtypes(self) -> dict[str, str]:
+        """Give each column's dtype in memory."""
+        return {column.name: column.dtype for column in self.columns}
+
+    @property
+    def wire_dtypes(self) -> dict[str, str]:
+        """Give each column's dtype in a chunk."""
+        return {column.name: column.wire_dtype for column in self.columns}
+
+    @property
+    def indexes(self) -> dict[str, str]:
+        """Give the index columns: column name -> the table it numbers."""
+        return {column.name: column.counts for column in self.columns if column.counts}
+
+    @property
+    def ticked(self) -> bool:
+        """Whether rows carry their tick (first column `tick`, int32): rows of a later table."""
+        first = self.columns[0]
+        return first.name == "tick" and first.dtype == "<i4"
+
+    def declaration(self) -> dict[str, Any]:
+        """Give the table as the JSON a chunk's header (and js/tables.js) carries."""
+        declared: dict[str, Any] = {
+            "name": self.name,
+            "columns": [[column.name, column.wire_dtype] for column in self.columns],
+        }
+        if self.indexes:
+            declared["index"] = self.indexes
+        return declared
+
+    @classmethod
+    def from_declaration(cls, declared: dict[str, Any]) -> Table:
+        """Give the table a chunk's header declares (an index is int64 again in memory)."""
+        index = declared.get("index", {})
+        columns = tuple(
+            Column.index(name, index[name]) if name in index else Column(name, dtype)
+            for name, dtype in declared["columns"]
+        )
+        return cls(str(declared["name"]), columns)
+
+
+FRAMES = Table(
+    "frames",
+    (Column("tick", "<i4"), Column.index("start", of="rows")),
+    max_rows=None,  # bounded by its rows
+    doc="one per tick whose turtles changed: its tick and where its rows start",
+)
+ROWS = Table(
+    "rows",
+    (
+        Column("turtle", "<i4"),
+        Column("x", "<f4"),
+        Column("y", "<f4"),
+        Column("heading", "<f4"),
+        Column("size", "<f4"),
+        Column("color", "<f4"),
+        Column("visible", "u1"),
+    ),
+    max_rows=2**21,  # turtle-ticks, 25 bytes each: about 52 MB
+    doc="a frame's turtles: page pose, size, colour, visibility",
+)
+SEGMENTS = Table(
+    "segments",
+    (
+        Column("tick", "<i4"),
+        Column("start_tick", "<i4"),
+        Column("turtle", "<i4"),
+        Column("x0", "<f4"),
+        Column("y0", "<f4"),
+        Column("x1", "<f4"),
+        Column("y1", "<f4"),
+        Column("color", "<f4"),
+        Column("width", "<f4"),
+    ),
+    max_rows=2**21,  # 2 097 152 segments, 36 bytes each: about 75 MB
+    doc="trail segments in page coordinates",
+)
+EVENTS = Table(
+    "events",
+    (
+        Column("tick", "<i4"),
+        Column("kind", "<i4"),
+        Column("turtle", "<i4"),
+        Column.index("mark", of="segments"),
+        Column("value", "<f8"),
+    ),
+    max_rows=2**18,  # 262 144 events, 28 bytes each: about 7 MB
+    doc="new and removed turtles, cleans, observer and background changes",
+)
+# Schema version 1's tables, at fixed places in every chunk.
+VERSION_1_TABLES = (FRAMES, ROWS, SEGMENTS, EVENTS)
+# The registry: every table a recording keeps. A new kind of record is appended here.
+TABLES: tuple[Table, ...] = VERSION_1_TABLES
