@@ -74,14 +74,19 @@ function readDirectory(buffer, offset, length) {
   } catch (error) {
     throw new Error(`recording chunk has a bad table directory (${error.message})`);
   }
+  const known = new Set([...Object.keys(WIRE_TABLES), ...listing.map((entry) => entry.name)]);
+  const seen = new Set(Object.keys(WIRE_TABLES));
   return listing.map((entry) => {
     const table = wireTable(entry);
-    if (NOT_TABLES.has(table.name) || table.name in WIRE_TABLES) {
+    // As in Python: a new name, rows of ticks, indexes into tables the chunk holds, a count.
+    const numbered = Object.values(table.index).every((name) => known.has(name));
+    if (NOT_TABLES.has(table.name) || seen.has(table.name) || !table.ticked || !numbered) {
       throw new Error(`recording chunk has a bad table directory (${table.name})`);
     }
     if (!Number.isInteger(entry.count) || entry.count < 0) {
       throw new Error(`recording chunk has a bad table directory (${table.name} count)`);
     }
+    seen.add(table.name);
     return { table, count: entry.count };
   });
 }

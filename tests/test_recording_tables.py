@@ -173,3 +173,18 @@ def test_a_new_table_round_trips_through_the_player(stamped: Recording, tmp_path
     assert seen["held"]["segments"]["x1"] == stamped.segments().x1.tolist()
     assert seen["held"]["events"]["mark"] == stamped.events().mark.tolist()
     assert seen["held"]["frames"]["start"] == list(range(6))
+
+
+def test_a_bad_table_directory_is_a_value_error(stamped: Recording) -> None:
+    data = stamped.to_bytes()
+    header_size = HEADER.unpack_from(data)[2]
+    directory = data[HEADER.size : header_size]
+    for wrong in (
+        directory.replace(b'"stamps"', b'"events"'),  # a version-1 name again
+        directory.replace(b'"<f8"', b'"<i8"'),  # no typed array views it
+        directory.replace(b'"count": 7', b'"count":-7'),
+        b"{[" + directory[2:],  # not JSON
+    ):
+        assert len(wrong) == len(directory)
+        with pytest.raises(ValueError, match="table directory"):
+            decode(data[: HEADER.size] + wrong + data[header_size:])

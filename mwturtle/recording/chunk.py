@@ -120,9 +120,13 @@ def _read_directory(text: bytes) -> list[tuple[Table, int]]:
     """Give the further tables a header lists, each with its row count."""
     try:
         listing: list[dict[str, Any]] = json.loads(text.decode("ascii"))
-        return [(Table.from_declaration(entry), int(entry["count"])) for entry in listing]
+        further = [(Table.from_declaration(entry), int(entry["count"])) for entry in listing]
     except (UnicodeDecodeError, ValueError, TypeError, KeyError) as error:
         raise ValueError(f"recording chunk has a bad table directory ({error})") from None
+    names = [table.name for table in (*VERSION_1_TABLES, *(table for table, _ in further))]
+    if len(set(names)) != len(names) or any(count < 0 for _, count in further):
+        raise ValueError("recording chunk has a bad table directory (names or counts)")
+    return further
 
 
 def decode(data: bytes) -> Chunk:

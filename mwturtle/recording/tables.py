@@ -16,6 +16,7 @@ these (`javascript.py`).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -73,27 +74,27 @@ class Table:
                 raise ValueError(f"column {column.name!r} cannot be {wire} on the wire")
             np.dtype(column.dtype)  # a TypeError for a dtype numpy does not know
 
-    @property
+    @cached_property
     def names(self) -> tuple[str, ...]:
         """Give the column names, in order."""
         return tuple(column.name for column in self.columns)
 
-    @property
+    @cached_property
     def dtypes(self) -> dict[str, str]:
         """Give each column's dtype in memory."""
         return {column.name: column.dtype for column in self.columns}
 
-    @property
+    @cached_property
     def wire_dtypes(self) -> dict[str, str]:
         """Give each column's dtype in a chunk."""
         return {column.name: column.wire_dtype for column in self.columns}
 
-    @property
+    @cached_property
     def indexes(self) -> dict[str, str]:
         """Give the index columns: column name -> the table it numbers."""
         return {column.name: column.counts for column in self.columns if column.counts}
 
-    @property
+    @cached_property
     def ticked(self) -> bool:
         """Whether rows carry their tick (first column `tick`, int32): rows of a later table."""
         first = self.columns[0]
