@@ -2,7 +2,7 @@
 // growable typed-array columns filled from chunks (docs/recording.md, "Using chunks"). Which
 // tables and columns there are comes from the chunks' declarations (js/decode.js).
 
-import { TABLES_OF_VERSION_1 } from "./decode.js";
+import { TABLES_OF_VERSION_1, WIRE_TABLES } from "./decode.js";
 import { EVENT_KINDS, PAGE_COLOR } from "./tables.js";
 
 /** A growable typed array: amortised O(1) appends, cheap truncation. */
@@ -171,10 +171,13 @@ export class PlayerRecording {
     if (chunk.tickFrom !== 0 && (this.empty || chunk.tickFrom > this.lastTick)) {
       return { accepted: false, stable: true, needFrom: this.empty ? 0 : this.lastTick };
     }
-    for (const declared of chunk.declarations || []) {
-      if (!(declared.name in this.declarations)) this._hold(declared);
-    }
     const tickFrom = chunk.tickFrom;
+    // A table first met is held from now on; a chunk from 0 may declare one afresh.
+    for (const declared of chunk.declarations || []) {
+      if (!(declared.name in this.declarations) || (tickFrom === 0 && !(declared.name in WIRE_TABLES))) {
+        this._hold(declared);
+      }
+    }
     let stable = true;
     if (tickFrom === 0) {
       stable = false;
