@@ -1,4 +1,4 @@
-// Test helpers: a chunk encoder (the mirror of mwturtle/recording_schema.py `encode`, for
+// Test helpers: a chunk encoder (the mirror of mwturtle/recording/chunk.py `encode`, for
 // building chunks by hand), a fake anywidget model and a fake DOM with a 2D context stub.
 
 import { WIRE_TABLES, SCHEMA_VERSION, HEADER_SIZE } from "../../js/decode.js";
