@@ -74,7 +74,7 @@ class Project:
             printed = interpreter.guarded(lambda: self._run_entry(entry))
         except LogoError as error:
             entry.interrupted = error.kind == "stopped"
-            error.output = getattr(error, "output", "") + interpreter.take_output()  # type: ignore[attr-defined]
+            error.output += interpreter.take_output()
             raise
         return printed + interpreter.take_output()
 
@@ -160,9 +160,7 @@ class Project:
         Values set before stay set. A bad value is a LogoError and changes nothing."""
         turtle = name.lower()
         if turtle not in self.initial_state():
-            raise LogoError(
-                "custom", text=f"there is no turtle named {name} at the clock's zero"
-            )
+            raise LogoError("no_turtle_at_zero", name=name)
         values = InitialValues(
             velocity=_pair("velocity", velocity),
             mass=_mass(mass),
@@ -266,13 +264,11 @@ def _pair(what: str, value: tuple[float, float] | None) -> tuple[float, float] |
     try:
         x, y = (float(item) for item in value)
     except (TypeError, ValueError):
-        raise LogoError("custom", text=f"an initial {what} is two numbers, not {value!r}") from None
+        raise LogoError("initial_not_pair", what=what, value=repr(value)) from None
     if not (math.isfinite(x) and math.isfinite(y)):
-        raise LogoError("custom", text=f"an initial {what} must be finite, not {value!r}")
+        raise LogoError("initial_not_finite", what=what, value=repr(value))
     if what == "position" and not (abs(x) <= REACH and abs(y) <= REACH):
-        raise LogoError(
-            "custom", text=f"an initial position must be within {REACH:g} of the centre"
-        )
+        raise LogoError("initial_out_of_reach", reach=f"{REACH:g}")
     return (x, y)
 
 
@@ -282,9 +278,9 @@ def _mass(value: float | None) -> float | None:
     try:
         amount = float(value)
     except (TypeError, ValueError):
-        raise LogoError("custom", text=f"a mass is a number, not {value!r}") from None
+        raise LogoError("initial_mass_not_number", value=repr(value)) from None
     if not (math.isfinite(amount) and amount > 0):
-        raise LogoError("custom", text=f"a mass must be more than 0, not {value!r}")
+        raise LogoError("initial_mass_not_positive", value=repr(value))
     return amount
 
 

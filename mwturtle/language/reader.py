@@ -53,8 +53,10 @@ def _bracket_error(error: UnexpectedInput, text: str) -> LogoError:
     if isinstance(error, UnexpectedToken) and error.token.type == "RSQB":
         return LogoError("unexpected_close_bracket", line=line, column=column)
     if isinstance(error, UnexpectedCharacters):
-        return LogoError("custom", text=f"can't read {error.char!r}", line=line, column=column)
-    return LogoError("custom", text="can't read this line", line=line, column=column)
+        return LogoError(
+            "cant_read_character", character=repr(error.char), line=line, column=column
+        )
+    return LogoError("cant_read_line", line=line, column=column)
 
 
 def _unclosed_bracket(text: str) -> tuple[int, int]:

@@ -155,18 +155,29 @@ def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
         if code in _SOURCE_MAPS:
             frames.append((code, traceback.tb_lasti))
         traceback = traceback.tb_next
+    if error.at_caller:
+        frames = _outside_innermost_procedure(frames)
     procedure = None
     for code, last_instruction in reversed(frames):
         source_map = _SOURCE_MAPS[code]
         procedure = procedure or source_map.procedure
         best = _node_at(code, last_instruction, source_map)
         if best is not None:
-            error.node = best  # type: ignore[attr-defined]
+            error.node = best
             error.locate(best.line, best.column, procedure)
             return error
     if frames:
         error.locate(None, None, procedure)
     return error
+
+
+def _outside_innermost_procedure(frames: list[tuple[CodeType, int]]) -> list[tuple[CodeType, int]]:
+    """The frames that called the innermost procedure (with the lists it ran): an error
+    placed there reads as if that procedure were a primitive. At top level, all of them."""
+    for index in range(len(frames) - 1, -1, -1):
+        if _SOURCE_MAPS[frames[index][0]].procedure is not None:
+            return frames[:index]
+    return frames
 
 
 def _node_at(code: CodeType, last_instruction: int, source_map: SourceMap) -> n.Token | None:

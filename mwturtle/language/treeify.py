@@ -172,7 +172,7 @@ class _Treeifier:
         if isinstance(token, n.Word):
             return self.call(token, parenthesised=False)
         if isinstance(token, n.TalkTo):
-            raise _fault(token, "custom", text=f"{token.name}, must begin an instruction")
+            raise _fault(token, "talk_to_inside", name=token.name)
         raise _fault(token, "dont_know", name=getattr(token, "text", "?"))
 
     def parenthesised(self, opening: n.Paren) -> n.Token:
@@ -185,7 +185,7 @@ class _Treeifier:
         if not (isinstance(closing, n.Paren) and not closing.opening):
             if closing is None:
                 raise _fault(opening, "missing_close_paren")
-            raise _fault(closing, "custom", text="too much inside ()")
+            raise _fault(closing, "too_much_in_parens")
         self.take()
         return inner
 

@@ -159,7 +159,7 @@ class ProjectLink:
             return self.project.run("", ticks=ticks)
         except LogoError as error:
             self.note(page_name, error)
-            return getattr(error, "output", "")
+            return error.output
         finally:
             if previous.name in world.pages:
                 world.page = previous

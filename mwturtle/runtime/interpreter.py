@@ -35,6 +35,7 @@ from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
 from .interrupts import Interrupts
 from .listcache import ListCache, value_key
 from .primitives import Primitive, all_primitives
+from .primitives.catching import TOPLEVEL_TAG, ThrowSignal
 from .primitives.control import repeat_count
 from .primitives.logic import truth
 from .primitives.math import OPERATOR_FUNCTIONS
@@ -74,7 +75,7 @@ def _didnt_output(name: str, caller: str) -> None:
 
 
 def _no_input(procedure: str, variable: str) -> None:
-    raise LogoError("custom", text=f"{procedure} got no value for :{variable}")
+    raise LogoError("no_input_value", procedure_name=procedure, variable=variable)
 
 
 def _raise_output(value: Value) -> None:
@@ -95,7 +96,8 @@ class Interpreter(Environment):
         self.variables = Variables()
         self.random = random.Random(seed)
         self.repcount = -1
-        self.last_error: LogoError | None = None
+        self.last_error: LogoError | None = None  # what carefully or catch "error caught
+        self.unread_error: LogoError | None = None  # the same until `error` reads it
         # Values hidden by `local`/`let` typed in a cell: never restored, as in UCBLogo a
         # top-level local is in effect a global.
         self.toplevel_saved: list[tuple[str, Any]] = []
@@ -340,8 +342,8 @@ class Interpreter(Environment):
         except LogoError as error:
             # The innermost list that failed; when it was built at run time (no position of
             # its own) the error names it, placed at the instruction that ran it.
-            if not hasattr(error, "running_list"):
-                error.running_list = value  # type: ignore[attr-defined]
+            if error.running_list is None:
+                error.running_list = value
             raise
         finally:
             self._run_depth -= 1
@@ -395,7 +397,7 @@ class Interpreter(Environment):
             # Reading is guarded too: an interrupt while a long cell is read is "Stopped!".
             self.execute(lambda: self._run_source(source))
         except LogoError as error:
-            error.output = self.take_output()  # type: ignore[attr-defined]
+            error.output = self.take_output()
             raise
         return self.take_output()
 
@@ -408,7 +410,12 @@ class Interpreter(Environment):
             self._new_generation()
         if definition_error is not None:
             raise definition_error
-        self.check_result(self.compiler.compile_list(instructions, toplevel=True)())
+        try:
+            self.check_result(self.compiler.compile_list(instructions, toplevel=True)())
+        except ThrowSignal as thrown:
+            if thrown.tag != TOPLEVEL_TAG:
+                raise
+            # throw "toplevel: the cell's instructions end here, quietly.
 
     def execute(self, function: Callable[[], Any]) -> Any:
         """Calls a function that runs Logo code, turning every failure into a located
@@ -446,8 +453,12 @@ class Interpreter(Environment):
             error = failure
         elif isinstance(failure, StopSignal):
             # Ends a process quietly; at the top of a cell it is UCBLogo's error.
-            error = LogoError("output_outside", name="stop")
-            error.stop_signal = True  # type: ignore[attr-defined]
+            error = LogoError("output_outside", name="stop", stop_signal=True)
+        elif isinstance(failure, ThrowSignal):
+            # No catch of its tag; throw "toplevel ends a process quietly, as stop does.
+            error = LogoError(
+                "no_catch", tag=failure.typed, stop_signal=failure.tag == TOPLEVEL_TAG
+            )
         elif isinstance(failure, OutputSignal):
             error = LogoError("output_outside", name="output")
         elif isinstance(failure, RecursionError):
@@ -455,16 +466,17 @@ class Interpreter(Environment):
         elif isinstance(failure, KeyboardInterrupt):
             error = LogoError("stopped")
         elif isinstance(failure, OverflowError):
-            error = LogoError("custom", text="number too big")
+            error = LogoError("number_too_big")
         elif isinstance(failure, Exception):
             # A bug of ours must not look like a crash; its kind lets tests catch it.
-            error = LogoError("custom", text=f"internal error: {type(failure).__name__}: {failure}")
-            error.kind = "internal"
+            error = LogoError(
+                "internal", python_error=type(failure).__name__, detail=str(failure)
+            )
         else:
             raise failure
         located = locate(error, failure.__traceback__)
         self._name_as_typed(located)
-        ran = getattr(located, "running_list", None)
+        ran = located.running_list
         if ran is not None and located.hint is None and self.list_position(ran) == (None, None):
             text = show_form(ran)
             if len(text) > RUNNING_LIST_TEXT:
@@ -474,7 +486,7 @@ class Interpreter(Environment):
 
     def _name_as_typed(self, error: LogoError) -> None:
         """`fd doesn't like ...` when the user typed fd: the alias, not `forward`."""
-        node = getattr(error, "node", None)
+        node = error.node
         if isinstance(node, n.Call) and "name" in error.data:
             entry = self.primitives.get(node.name)
             if entry is not None and entry.name == error.data["name"]:

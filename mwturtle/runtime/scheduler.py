@@ -178,7 +178,7 @@ class Scheduler:
         error.__context__ = None
         if error.kind == "stopped":
             raise error from None
-        if not getattr(error, "stop_signal", False):
+        if not error.stop_signal:
             owner_name = getattr(process.owner, "name", "") or "page"
             report = ProcessError(owner_name, tick, error)
             if len(self.errors) == KEPT_ERRORS:

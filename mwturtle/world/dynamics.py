@@ -167,11 +167,7 @@ class Dynamics:
         if procedure is None:
             return False
         if procedure.definition.inputs:
-            raise LogoError(
-                "custom",
-                text="field must take no inputs: it is called for each turtle, that turtle"
-                " current (who), and outputs its acceleration [ax ay]",
-            )
+            raise LogoError("field_inputs")
         return True
 
     def _accelerations(self, page: Page, bodies: list[Turtle]) -> list[Vector]:
@@ -303,14 +299,10 @@ def _acceleration(value: Value | None, turtle: Turtle, tick: int) -> Vector:
             ay = as_number(ay)
         if ax is not None and ay is not None and math.isfinite(ax) and math.isfinite(ay):
             return (ax, ay)
-    problem = "field didn't output" if value is None else f"field output {quoted_form(value)}"
+    if value is None:
+        raise LogoError("field_no_output", turtle=turtle.name, tick=tick, value=value)
     raise LogoError(
-        "custom",
-        text=f"{problem} for {turtle.name} at tick {tick}: it must output [ax ay],"
-        " two finite numbers",
-        turtle=turtle.name,
-        tick=tick,
-        value=value,
+        "field_bad_output", shown=quoted_form(value), turtle=turtle.name, tick=tick, value=value
     )
 
 
@@ -319,15 +311,15 @@ def _field_failed(error: LogoError, turtle: Turtle, tick: int) -> LogoError:
     if error.kind == "stopped":  # an interrupt is not the field's fault
         return error
     failed = LogoError(
-        "custom",
-        text=f"field failed for {turtle.name} at tick {tick}: {error.message}",
+        "field_failed",
         line=error.line,
         column=error.column,
         procedure=error.procedure,
         hint=error.hint,
+        cause=error,
+        reason=error.message,
         turtle=turtle.name,
         tick=tick,
     )
     failed.__cause__ = error
-    failed.cause = error  # type: ignore[attr-defined]
     return failed

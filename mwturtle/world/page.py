@@ -96,7 +96,7 @@ class Page:
     def new_turtle(self, name: str) -> Turtle:
         """Gives a new turtle at home, heading north, pen up (as in MicroWorlds)."""
         if name in self.turtles:
-            raise LogoError("custom", text=f"{name} is already a turtle on this page")
+            raise LogoError("turtle_exists", name=name)
         try:
             color = color_number(name)
         except ValueError:
@@ -112,7 +112,7 @@ class Page:
         """Gives the turtle with that name, or the Logo error that names it."""
         turtle = self.turtles.get(name.lower())
         if turtle is None:
-            raise LogoError("custom", text=f"there is no turtle named {name}")
+            raise LogoError("no_turtle", name=name)
         return turtle
 
     def remove(self, turtle: Turtle) -> None:
@@ -255,9 +255,7 @@ class Page:
         crossings = abs(x1 - x0) / self.width + abs(y1 - y0) / self.height
         if not crossings <= MOST_CROSSINGS:
             raise LogoError(
-                "custom",
-                text=f"{by} would take {turtle.name} across the page more than "
-                f"{MOST_CROSSINGS} times (wrap)",
+                "too_many_crossings", name=by, turtle=turtle.name, most=MOST_CROSSINGS
             )
 
     def check_position(self, turtle: Turtle, by: str) -> None:
@@ -285,7 +283,7 @@ class Page:
     def _check_fence(self, turtle: Turtle, new_pose: Pose) -> None:
         """In fence mode a move that would leave the page is refused: the turtle stays."""
         if not self._on_page(turtle.placement.apply(new_pose.position)):
-            raise LogoError("custom", text=f"{turtle.name} hit the fence")
+            raise LogoError("hit_fence", turtle=turtle.name)
 
     def _keep_on_page(self, turtle: Turtle) -> None:
         x, y = turtle.page_pose().position

@@ -58,7 +58,7 @@ class World:
     def new_page(self, name: str) -> Page:
         """Makes a page and goes to it."""
         if name in self.pages:
-            raise LogoError("custom", text=f"{name} is already a page")
+            raise LogoError("page_exists", name=name)
         page = Page(name, self.runtime, self.make_recording)
         self.pages[name] = page
         self.page = page
@@ -68,7 +68,7 @@ class World:
         """Goes to a page."""
         page = self.pages.get(name)
         if page is None:
-            raise LogoError("custom", text=f"there is no page named {name}")
+            raise LogoError("no_page", name=name)
         self.page.record()
         self.page = page
         return page
@@ -88,6 +88,6 @@ class World:
         elif turtle is None:
             turtle = self.page.new_turtle("t1")
         else:
-            raise LogoError("custom", text=f"{turtle.name} is not on this page any more")
+            raise LogoError("turtle_gone", name=turtle.name)
         self.set_current_owner(turtle)
         return turtle

@@ -144,9 +144,9 @@ def test_an_error_in_a_procedure_shows_the_cell_that_defined_it(shell: Interacti
 
 
 def test_error_message_without_a_known_line() -> None:
-    error = LogoError("custom", text="oops")
+    error = LogoError("user_error", message="oops")
     assert error_message(error, "fd 1") == "oops"
-    located = LogoError("custom", text="oops", line=7, column=2)
+    located = LogoError("user_error", message="oops", line=7, column=2)
     assert error_message(located, "fd 1") == "oops\nline 7, column 2"
 
 

@@ -77,6 +77,7 @@ def all_primitives() -> dict[str, Primitive]:
     """Gives the whole table, every family loaded."""
     # Imported here, not at the top: the family modules import this one for `primitive`.
     from . import (  # noqa: F401, PLC0415
+        catching,
         control,
         lists,
         logic,
@@ -93,5 +94,5 @@ def all_primitives() -> dict[str, Primitive]:
 def doesnt_like(name: str, value: Any) -> LogoError:
     """The error for an input of the wrong kind, worded as Logo does."""
     if value is None:
-        return LogoError("custom", text=f"{name} got no input (something didn't output)")
+        return LogoError("no_input", name=name)
     return LogoError("doesnt_like", name=name, value=quoted_form(value))

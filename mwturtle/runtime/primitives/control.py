@@ -118,13 +118,14 @@ def carefully(runtime: Any, attempt: Value, recovery: Value) -> Steps:
     try:
         runtime.check_result((yield _body("carefully", attempt)))
     except LogoError as error:
-        runtime.last_error = error
+        # Located now, so that `error` can tell its procedure and line too.
+        runtime.last_error = runtime.unread_error = runtime.as_logo_error(error)
         runtime.check_result((yield _body("carefully", recovery)))
 
 
 @primitive("errormessage", arity=(0, 0, 0), needs_runtime=True)
 def errormessage(runtime: Any) -> str:
-    """errormessage: the message of the last error caught by carefully."""
+    """errormessage: the message of the last error caught by carefully (or catch "error)."""
     return "" if runtime.last_error is None else runtime.last_error.message
 
 

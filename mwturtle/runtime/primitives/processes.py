@@ -17,7 +17,7 @@ from . import doesnt_like, primitive
 
 def _world(runtime: Any, name: str) -> Any:
     if runtime.world is None:
-        raise LogoError("custom", text=f"{name} needs a page: use a Project")
+        raise LogoError("needs_page", name=name)
     return runtime.world
 
 

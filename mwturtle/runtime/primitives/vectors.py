@@ -41,10 +41,7 @@ def plane_vector(name: str, value: Value) -> tuple[float, float]:
 def _same_length(name: str, a: Value, b: Value) -> tuple[Vector, Vector]:
     first, second = vector(name, a), vector(name, b)
     if len(first) != len(second):
-        raise LogoError(
-            "custom",
-            text=f"{name} wants vectors of one length, not {len(first)} and {len(second)}",
-        )
+        raise LogoError("vector_lengths", name=name, first=len(first), second=len(second))
     return first, second
 
 
@@ -109,9 +106,7 @@ def v_unit(a: Value) -> Vector:
     components = vector("v-unit", a)
     length = math.hypot(*components)
     if length == 0:
-        raise LogoError(
-            "custom", text=f"v-unit can't make {quoted_form(a)} a unit vector: it has no direction"
-        )
+        raise LogoError("no_direction", value=quoted_form(a))
     return tuple(item / length for item in components)
 
 

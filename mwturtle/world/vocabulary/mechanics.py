@@ -49,9 +49,7 @@ def setmass(runtime: Any, value: Value) -> None:
     """setmass n: the turtle's mass, a number more than 0."""
     amount = finite_input("setmass", value)
     if amount <= 0:
-        raise LogoError(
-            "custom", text=f"setmass doesn't like {quoted_form(value)}: a mass must be more than 0"
-        )
+        raise LogoError("mass_not_positive", value=quoted_form(value))
     current_turtle(runtime).mass = amount
 
 
@@ -78,9 +76,7 @@ def setintegrator(runtime: Any, value: Value) -> None:
     word = str(value).lower() if type(value) is not tuple else None
     if word not in INTEGRATORS:
         raise LogoError(
-            "custom",
-            text=f"setintegrator doesn't like {quoted_form(value)} as input:"
-            f" choose one of {', '.join(INTEGRATORS)}",
+            "bad_integrator", value=quoted_form(value), choices=", ".join(INTEGRATORS)
         )
     _dynamics(runtime).integrator = word
 

@@ -16,11 +16,9 @@ def stick_to(runtime: Any, name: Value) -> None:
     me = current_turtle(runtime)
     carrier = runtime.world.page.turtle(name_input("stick_to", name))
     if carrier is me:
-        raise LogoError("custom", text=f"{me.name} can't stick to itself")
+        raise LogoError("stick_to_itself", turtle=me.name)
     if me in carrier.carriers():
-        raise LogoError(
-            "custom", text=f"{me.name} can't stick to {carrier.name}: {carrier.name} is stuck to it"
-        )
+        raise LogoError("stick_to_passenger", turtle=me.name, carrier=carrier.name)
     me.stick_to(carrier)
 
 
