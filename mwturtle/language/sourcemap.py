@@ -145,11 +145,18 @@ class FunctionBuilder:
 # --- from a Python failure back to the Logo source --------------------------------------------
 
 
-def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
+Frames = list[tuple[CodeType, int]]  # (code, last instruction), outermost first
+
+
+def locate(
+    error: LogoError, traceback: TracebackType | None, outer: Frames | tuple[()] = ()
+) -> LogoError:
     """Fills in line, column and procedure from the innermost generated frame that knows its
     Logo position. A list built at run time has none (its words were never typed): the error
-    is then placed at the instruction that ran it, in the procedure that ran it."""
-    frames: list[tuple[CodeType, int]] = []
+    is then placed at the instruction that ran it, in the procedure that ran it. `outer`
+    are the frames around the one that caught the failure, when running code caught it
+    (`catch "error`): the traceback starts there."""
+    frames: Frames = [frame for frame in outer if frame[0] in _SOURCE_MAPS]
     while traceback is not None:
         code = traceback.tb_frame.f_code
         if code in _SOURCE_MAPS:
@@ -157,10 +164,13 @@ def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
         traceback = traceback.tb_next
     if error.at_caller:
         frames = _outside_innermost_procedure(frames)
-    procedure = None
+    # The procedure running the innermost code: a list run in place has none of its own.
+    procedure = next(
+        (name for name in (_SOURCE_MAPS[code].procedure for code, _ in reversed(frames)) if name),
+        None,
+    )
     for code, last_instruction in reversed(frames):
         source_map = _SOURCE_MAPS[code]
-        procedure = procedure or source_map.procedure
         best = _node_at(code, last_instruction, source_map)
         if best is not None:
             error.node = best
@@ -171,7 +181,7 @@ def locate(error: LogoError, traceback: TracebackType | None) -> LogoError:
     return error
 
 
-def _outside_innermost_procedure(frames: list[tuple[CodeType, int]]) -> list[tuple[CodeType, int]]:
+def _outside_innermost_procedure(frames: Frames) -> Frames:
     """The frames that called the innermost procedure (with the lists it ran): an error
     placed there reads as if that procedure were a primitive. At top level, all of them."""
     for index in range(len(frames) - 1, -1, -1):

@@ -13,6 +13,7 @@ import random
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
+from types import FrameType
 from typing import Any
 
 from ..errors import LogoError, hint
@@ -28,7 +29,7 @@ from ..language.compiler import (
 )
 from ..language.definitions import Definition, split_definitions
 from ..language.reader import read, tokens_of_value
-from ..language.sourcemap import locate
+from ..language.sourcemap import Frames, locate
 from ..language.treeify import Arity
 from ..language.values import Value, show_form
 from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
@@ -39,8 +40,8 @@ from .primitives.catching import TOPLEVEL_TAG, ThrowSignal
 from .primitives.control import repeat_count
 from .primitives.logic import truth
 from .primitives.math import OPERATOR_FUNCTIONS
-from .scheduler import wait_ticks
-from .trampoline import run_plainly
+from .scheduler import Scheduler, wait_ticks
+from .trampoline import Trampoline, run_plainly
 from .variables import UNBOUND, Variables, make_local, restore
 
 # Plain Logo recursion runs on Python frames, which since 3.11 take no C stack: 10 000 nested
@@ -446,7 +447,15 @@ class Interpreter(Environment):
                 self._run_depth = 0
                 self.local_frames.clear()
 
-    def as_logo_error(self, failure: BaseException) -> LogoError:
+    def as_caught_error(self, failure: BaseException) -> LogoError:
+        """`as_logo_error` for a failure that running code caught (`catch "error`,
+        `carefully`): the code around the catch counts too, so the error knows the procedure
+        it happened in even when the traceback starts inside a list the catch ran."""
+        return self.as_logo_error(failure, _enclosing_frames(self, sys._getframe(1)))
+
+    def as_logo_error(
+        self, failure: BaseException, outer: Frames | tuple[()] = ()
+    ) -> LogoError:
         """Gives the located LogoError for any failure of running Logo code: a Logo error as
         it is, Python's own (deep recursion, interrupt, overflow) in Logo's words."""
         if isinstance(failure, LogoError):
@@ -474,7 +483,7 @@ class Interpreter(Environment):
             )
         else:
             raise failure
-        located = locate(error, failure.__traceback__)
+        located = locate(error, failure.__traceback__, outer)
         self._name_as_typed(located)
         ran = located.running_list
         if ran is not None and located.hint is None and self.list_position(ran) == (None, None):
@@ -491,6 +500,26 @@ class Interpreter(Environment):
             entry = self.primitives.get(node.name)
             if entry is not None and entry.name == error.data["name"]:
                 error.data["name"] = node.name
+
+
+# Where a process's own frames end: the frames above belong to whoever runs the clock.
+_PROCESS_BOUNDARIES = (Scheduler._run.__code__, Trampoline.resume.__code__)
+
+
+def _enclosing_frames(runtime: Interpreter, frame: FrameType | None) -> Frames:
+    """The frames around `frame`, outermost first: in a process, its waiting callers (the
+    generators on its trampoline) and then the Python stack up to the process's start."""
+    frames: Frames = []
+    process = runtime.world.scheduler.running if runtime.world is not None else None
+    if process is not None and process.trampoline is not None:
+        for step in process.trampoline.stack:
+            if step.gi_frame is not None:
+                frames.append((step.gi_frame.f_code, step.gi_frame.f_lasti))
+    chain: Frames = []
+    while frame is not None and frame.f_code not in _PROCESS_BOUNDARIES:
+        chain.append((frame.f_code, frame.f_lasti))
+        frame = frame.f_back
+    return frames + chain[::-1]
 
 
 @functools.lru_cache(maxsize=1024)

@@ -793,6 +793,7 @@ class MwOutcome:
     error: str | None = None  # the core message, without " in procedure" or a hint
     procedure: str | None = None
     full: str | None = None  # str(err)
+    code: int | None = None  # UCBLogo's number for the error's kind (`err.code`)
 
 
 class CaseTimeoutError(Exception):
@@ -842,7 +843,9 @@ def run_mwturtle(api: tuple[type, type], source: str) -> MwOutcome:
             return MwOutcome(output=project.run(source))
     except logo_error as err:
         message, procedure = core_message(err)
-        return MwOutcome(output=None, error=message, procedure=procedure, full=str(err))
+        return MwOutcome(
+            output=None, error=message, procedure=procedure, full=str(err), code=err.code
+        )
     except (CaseTimeoutError, RecursionError) as err:
         pytest.fail(f"mwturtle: {type(err).__name__}: {err}\nsource:\n{source}", pytrace=False)
     except Exception as err:
@@ -895,6 +898,37 @@ def test_generated_expression(case_id: str, ucblogo_results, mwturtle_api) -> No
 @pytest.mark.parametrize("case_id", list(PROGRAMS))
 def test_program(case_id: str, ucblogo_results, mwturtle_api) -> None:
     compare(case_id, ucblogo_results[case_id], run_mwturtle(mwturtle_api, ALL_CASES[case_id]))
+
+
+# Where mwturtle's number for an error differs from UCBLogo's, on purpose (docs/language.md).
+# UCBLogo gives "doesn't like" two numbers, 4 where no substitute value could be given (a
+# divisor of 0, an index out of range) and 7 elsewhere; mwturtle gives 7 to every one.
+ERROR_NUMBER_DIFFERENCES: dict[str, tuple[int, int]] = {
+    "prog-err_divide_by_zero": (4, 7),
+    "prog-err_item_range": (4, 7),
+    "prog-err_quotient_zero": (4, 7),
+    # UCBLogo: 9 for a value typed alone, 30 for a procedure's output nobody used.
+    "prog-err_unused_output_of_procedure": (30, 9),
+}
+
+
+def test_error_numbers_agree_with_ucblogo(ucblogo_results, mwturtle_api) -> None:
+    """Each program that ends in an error gets UCBLogo's number for it (`item 1 error`)."""
+    checked, wrong = 0, []
+    for case_id, source in PROGRAMS.items():
+        ucb = ucblogo_results[case_id]
+        if ucb.error is None or ucb.hung:
+            continue
+        mw = run_mwturtle(mwturtle_api, source)
+        expected = ucb.code
+        if case_id in ERROR_NUMBER_DIFFERENCES:
+            theirs, expected = ERROR_NUMBER_DIFFERENCES[case_id]
+            assert ucb.code == theirs, f"{case_id}: UCBLogo now says {ucb.code}; drop the entry"
+        checked += 1
+        if mw.code != expected:
+            wrong.append(f"{case_id}: UCBLogo {ucb.code} ({ucb.error}), {mw.code} ({mw.full})")
+    assert checked >= 25
+    assert not wrong, "error numbers differ:\n" + "\n".join(wrong)
 
 
 def test_generator_model_agrees_with_ucblogo(ucblogo_results) -> None:

@@ -56,7 +56,7 @@ def catch(runtime: Any, tag: Value, instructions: Value) -> Steps:
         if wanted != ERROR_TAG or (isinstance(failure, LogoError) and failure.kind == "stopped"):
             raise
         # Located now, while its traceback still reaches the place it happened.
-        caught = runtime.as_logo_error(failure)
+        caught = runtime.as_caught_error(failure)
         runtime.last_error = runtime.unread_error = caught
         return None
 

@@ -119,7 +119,7 @@ def carefully(runtime: Any, attempt: Value, recovery: Value) -> Steps:
         runtime.check_result((yield _body("carefully", attempt)))
     except LogoError as error:
         # Located now, so that `error` can tell its procedure and line too.
-        runtime.last_error = runtime.unread_error = runtime.as_logo_error(error)
+        runtime.last_error = runtime.unread_error = runtime.as_caught_error(error)
         runtime.check_result((yield _body("carefully", recovery)))
 
 
