@@ -197,7 +197,7 @@ def compile_carefully(compiler: Compiler, fb: FunctionBuilder, context: Context,
     _indented_block(compiler, fb, context, attempt)
     fb.emit("except _LogoError as _error:")
     fb.depth += 1
-    fb.emit("_RT.last_error = _error")
+    fb.emit("_RT.note_caught(_error)")
     compiler.block(fb, context, recovery)
     fb.depth -= 1
     return None

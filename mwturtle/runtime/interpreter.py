@@ -447,11 +447,14 @@ class Interpreter(Environment):
                 self._run_depth = 0
                 self.local_frames.clear()
 
-    def as_caught_error(self, failure: BaseException) -> LogoError:
-        """`as_logo_error` for a failure that running code caught (`catch "error`,
-        `carefully`): the code around the catch counts too, so the error knows the procedure
-        it happened in even when the traceback starts inside a list the catch ran."""
-        return self.as_logo_error(failure, _enclosing_frames(self, sys._getframe(1)))
+    def note_caught(self, failure: BaseException) -> LogoError:
+        """Notes a failure that running code caught (`catch "error`, `carefully`) as the
+        last error, for `errormessage` and `error`, and gives it. It is located as at the
+        top, the code around the catch counting too: so the error knows the procedure it
+        happened in even when the traceback starts inside a list the catch ran."""
+        caught = self.as_logo_error(failure, _enclosing_frames(self, sys._getframe(1)))
+        self.last_error = self.unread_error = caught
+        return caught
 
     def as_logo_error(
         self, failure: BaseException, outer: Frames | tuple[()] = ()

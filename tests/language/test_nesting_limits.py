@@ -93,7 +93,7 @@ def test_nested_carefully_on_both_sides(depth: int) -> None:
     attempts = nest(depth, "carefully [ ", 'fd "x', "] [print errormessage]")
     recoveries = nest(depth, 'carefully [fd "y] [ ', 'print "caught', "]")
     printed = run_and_check_health(project, f"{attempts}\n{recoveries}")
-    assert printed == "forward doesn't like x as input\ncaught\n"
+    assert printed == "fd doesn't like x as input\ncaught\n"  # the name as typed
 
 
 @pytest.mark.parametrize("depth", DEPTHS)

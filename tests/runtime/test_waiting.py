@@ -224,7 +224,7 @@ def test_output_and_errors_come_out_of_a_list_that_waited() -> None:
     project.run("to f\nrun [wait 1 output 5]\nend\nlaunch [print f + first runresult [wait 1 2]]")
     assert project.run("", ticks=14) == "7\n"
     printed = project.run('launch [carefully [wait 1 fd "x] [print errormessage]]', ticks=8)
-    assert printed == "forward doesn't like x as input\n"  # as carefully says in a cell
+    assert printed == "fd doesn't like x as input\n"  # as carefully says in a cell
     printed = project.run('launch [run [wait 1 fd "x]]', ticks=8)
     assert printed == "page (tick 29): line 1, column 21: fd doesn't like x as input\n"
 

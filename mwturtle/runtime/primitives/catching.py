@@ -55,9 +55,8 @@ def catch(runtime: Any, tag: Value, instructions: Value) -> Steps:
     except (LogoError, RecursionError, OverflowError) as failure:
         if wanted != ERROR_TAG or (isinstance(failure, LogoError) and failure.kind == "stopped"):
             raise
-        # Located now, while its traceback still reaches the place it happened.
-        caught = runtime.as_caught_error(failure)
-        runtime.last_error = runtime.unread_error = caught
+        # Noted now, while its traceback still reaches the place it happened.
+        runtime.note_caught(failure)
         return None
 
 

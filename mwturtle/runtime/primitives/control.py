@@ -118,8 +118,7 @@ def carefully(runtime: Any, attempt: Value, recovery: Value) -> Steps:
     try:
         runtime.check_result((yield _body("carefully", attempt)))
     except LogoError as error:
-        # Located now, so that `error` can tell its procedure and line too.
-        runtime.last_error = runtime.unread_error = runtime.as_caught_error(error)
+        runtime.note_caught(error)
         runtime.check_result((yield _body("carefully", recovery)))
 
 
