@@ -13,7 +13,6 @@ import random
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
-from types import FrameType
 from typing import Any
 
 from ..errors import LogoError, hint
@@ -40,8 +39,8 @@ from .primitives.catching import TOPLEVEL_TAG, ThrowSignal
 from .primitives.control import repeat_count
 from .primitives.logic import truth
 from .primitives.math import OPERATOR_FUNCTIONS
-from .scheduler import Scheduler, wait_ticks
-from .trampoline import Trampoline, run_plainly
+from .scheduler import enclosing_frames, wait_ticks
+from .trampoline import run_plainly
 from .variables import UNBOUND, Variables, make_local, restore
 
 # Plain Logo recursion runs on Python frames, which since 3.11 take no C stack: 10 000 nested
@@ -452,7 +451,7 @@ class Interpreter(Environment):
         last error, for `errormessage` and `error`, and gives it. It is located as at the
         top, the code around the catch counting too: so the error knows the procedure it
         happened in even when the traceback starts inside a list the catch ran."""
-        caught = self.as_logo_error(failure, _enclosing_frames(self, sys._getframe(1)))
+        caught = self.as_logo_error(failure, enclosing_frames(self.world, sys._getframe(1)))
         self.last_error = self.unread_error = caught
         return caught
 
@@ -503,26 +502,6 @@ class Interpreter(Environment):
             entry = self.primitives.get(node.name)
             if entry is not None and entry.name == error.data["name"]:
                 error.data["name"] = node.name
-
-
-# Where a process's own frames end: the frames above belong to whoever runs the clock.
-_PROCESS_BOUNDARIES = (Scheduler._run.__code__, Trampoline.resume.__code__)
-
-
-def _enclosing_frames(runtime: Interpreter, frame: FrameType | None) -> Frames:
-    """The frames around `frame`, outermost first: in a process, its waiting callers (the
-    generators on its trampoline) and then the Python stack up to the process's start."""
-    frames: Frames = []
-    process = runtime.world.scheduler.running if runtime.world is not None else None
-    if process is not None and process.trampoline is not None:
-        for step in process.trampoline.stack:
-            if step.gi_frame is not None:
-                frames.append((step.gi_frame.f_code, step.gi_frame.f_lasti))
-    chain: Frames = []
-    while frame is not None and frame.f_code not in _PROCESS_BOUNDARIES:
-        chain.append((frame.f_code, frame.f_lasti))
-        frame = frame.f_back
-    return frames + chain[::-1]
 
 
 @functools.lru_cache(maxsize=1024)

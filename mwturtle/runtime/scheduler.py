@@ -17,9 +17,11 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
+from types import FrameType
 from typing import Any
 
 from ..errors import LogoError
+from ..language.sourcemap import Frames
 from ..language.values import Value
 from .listcache import value_key
 from .primitives import doesnt_like
@@ -279,3 +281,24 @@ def _when(runtime: Any, condition: tuple, body: tuple) -> Generator[Any, Any, No
                 runtime.check_result(runtime.compiled_commands(body)())
         was_true = now_true
         yield 1
+
+
+# Where a process's own frames end: the frames above belong to whoever runs the clock.
+_PROCESS_BOUNDARIES = (Scheduler._run.__code__, Trampoline.resume.__code__)
+
+
+def enclosing_frames(world: Any, frame: FrameType | None) -> Frames:
+    """The frames around `frame` as (code, last instruction), outermost first: in a process,
+    its waiting callers (the generators on its trampoline), then the Python stack up to the
+    process's start. Locating an error that running code caught reads them (`note_caught`)."""
+    frames: Frames = []
+    process = world.scheduler.running if world is not None else None
+    if process is not None and process.trampoline is not None:
+        for step in process.trampoline.stack:
+            if step.gi_frame is not None:
+                frames.append((step.gi_frame.f_code, step.gi_frame.f_lasti))
+    chain: Frames = []
+    while frame is not None and frame.f_code not in _PROCESS_BOUNDARIES:
+        chain.append((frame.f_code, frame.f_lasti))
+        frame = frame.f_back
+    return frames + chain[::-1]
