@@ -195,7 +195,7 @@ def compile_carefully(compiler: Compiler, fb: FunctionBuilder, context: Context,
         return _fallback(compiler, fb, context, call)
     fb.emit("try:", call)
     _indented_block(compiler, fb, context, attempt)
-    fb.emit("except _LogoError as _error:")
+    fb.emit("except _CAUGHT as _error:")
     fb.depth += 1
     fb.emit("_RT.note_caught(_error)")
     compiler.block(fb, context, recovery)

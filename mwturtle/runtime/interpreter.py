@@ -35,7 +35,7 @@ from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
 from .interrupts import Interrupts
 from .listcache import ListCache, value_key
 from .primitives import Primitive, all_primitives
-from .primitives.catching import TOPLEVEL_TAG, ThrowSignal
+from .primitives.catching import CAUGHT, TOPLEVEL_TAG, ThrowSignal
 from .primitives.control import repeat_count
 from .primitives.logic import truth
 from .primitives.math import OPERATOR_FUNCTIONS
@@ -156,6 +156,7 @@ class Interpreter(Environment):
             "_OutputSignal": OutputSignal,
             "_StopSignal": StopSignal,
             "_LogoError": LogoError,
+            "_CAUGHT": CAUGHT,
             "_list_sources": {},
             **OPERATOR_FUNCTIONS,
         }
@@ -451,6 +452,8 @@ class Interpreter(Environment):
         last error, for `errormessage` and `error`, and gives it. It is located as at the
         top, the code around the catch counting too: so the error knows the procedure it
         happened in even when the traceback starts inside a list the catch ran."""
+        if isinstance(failure, LogoError) and failure.kind == "stopped":
+            raise failure  # an interrupt stops the run, whatever catches errors
         caught = self.as_logo_error(failure, enclosing_frames(self.world, sys._getframe(1)))
         self.last_error = self.unread_error = caught
         return caught

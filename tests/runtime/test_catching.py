@@ -75,8 +75,10 @@ def test_catch_error_catches_errors_but_neither_throws_nor_interrupts() -> None:
     assert project.run("print :n > 0") == "true\n"
 
 
-def test_catch_error_catches_a_stack_overflow() -> None:
-    assert run('to f\nf\nend\ncatch "error [f]\nprint first error') == "2\n"
+def test_a_stack_overflow_is_not_caught_and_ends_the_run() -> None:
+    for catching in ('catch "error [f]', 'carefully [f] [print "caught]'):
+        error = failure(f"to f\nf\nend\n{catching}\nprint 1")
+        assert (error.kind, error.procedure) == ("stack_overflow", "f")
 
 
 def test_error_is_read_once_and_errormessage_stays() -> None:

@@ -20,6 +20,10 @@ from . import Steps, doesnt_like, primitive
 # The tags that mean something of their own: every error, and the end of the running cell.
 ERROR_TAG = "error"
 TOPLEVEL_TAG = "toplevel"
+# What `catch "error` and `carefully` catch: Logo's errors and a number too big. Not Python's
+# RecursionError: handling it at the depth it happened fails again (CPython then gives a
+# SystemError), so Python's stack overflow ends the run; `note_caught` lets an interrupt go on.
+CAUGHT = (LogoError, OverflowError)
 
 
 class ThrowSignal(Exception):  # noqa: N818 - a signal, like OutputSignal, not an error
@@ -52,8 +56,8 @@ def catch(runtime: Any, tag: Value, instructions: Value) -> Steps:
         if thrown.tag != wanted:
             raise
         return thrown.value
-    except (LogoError, RecursionError, OverflowError) as failure:
-        if wanted != ERROR_TAG or (isinstance(failure, LogoError) and failure.kind == "stopped"):
+    except CAUGHT as failure:
+        if wanted != ERROR_TAG:
             raise
         # Noted now, while its traceback still reaches the place it happened.
         runtime.note_caught(failure)

@@ -10,10 +10,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from ...errors import LogoError
 from ...language.compiler import OutputSignal, StopSignal
 from ...language.values import Value
 from . import Steps, doesnt_like, primitive
+from .catching import CAUGHT
 from .logic import truth
 from .math import number
 
@@ -117,7 +117,7 @@ def carefully(runtime: Any, attempt: Value, recovery: Value) -> Steps:
     if-error instead of stopping (errormessage tells what went wrong)."""
     try:
         runtime.check_result((yield _body("carefully", attempt)))
-    except LogoError as error:
+    except CAUGHT as error:
         runtime.note_caught(error)
         runtime.check_result((yield _body("carefully", recovery)))
 
