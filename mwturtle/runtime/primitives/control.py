@@ -10,10 +10,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from ...errors import LogoError
 from ...language.compiler import OutputSignal, StopSignal
 from ...language.values import Value
 from . import Steps, doesnt_like, primitive
+from .catching import CAUGHT
 from .logic import truth
 from .math import number
 
@@ -117,14 +117,14 @@ def carefully(runtime: Any, attempt: Value, recovery: Value) -> Steps:
     if-error instead of stopping (errormessage tells what went wrong)."""
     try:
         runtime.check_result((yield _body("carefully", attempt)))
-    except LogoError as error:
-        runtime.last_error = error
+    except CAUGHT as error:
+        runtime.note_caught(error)
         runtime.check_result((yield _body("carefully", recovery)))
 
 
 @primitive("errormessage", arity=(0, 0, 0), needs_runtime=True)
 def errormessage(runtime: Any) -> str:
-    """errormessage: the message of the last error caught by carefully."""
+    """errormessage: the message of the last error caught by carefully (or catch "error)."""
     return "" if runtime.last_error is None else runtime.last_error.message
 
 
