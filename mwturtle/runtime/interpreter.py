@@ -32,13 +32,11 @@ from ..language.sourcemap import locate
 from ..language.treeify import Arity
 from ..language.values import Value, show_form
 from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
+from .inputs import repeat_count, truth, wait_ticks
 from .interrupts import Interrupts
 from .listcache import ListCache, value_key
+from .operators import OPERATOR_FUNCTIONS
 from .primitives import Primitive, all_primitives
-from .primitives.control import repeat_count
-from .primitives.logic import truth
-from .primitives.math import OPERATOR_FUNCTIONS
-from .scheduler import wait_ticks
 from .trampoline import run_plainly
 from .variables import UNBOUND, Variables, make_local, restore
 

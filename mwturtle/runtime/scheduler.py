@@ -21,25 +21,14 @@ from typing import Any
 
 from ..errors import LogoError
 from ..language.values import Value
+from .inputs import truth
 from .listcache import value_key
-from .primitives import doesnt_like
-from .primitives.logic import truth
-from .primitives.math import number
 from .trampoline import Trampoline
 from .variables import restore, swap_in, swap_out
 
-TICKS_PER_TENTH = 6  # 60 ticks per second of simulated time; `wait 1` is a tenth
 # The latest process errors a page keeps (`forever [launch [fd "x]]` fails every tick): the
 # older are counted, not kept. Each is printed when it happens.
 KEPT_ERRORS = 100
-
-
-def wait_ticks(tenths: Value) -> int:
-    """Gives the ticks `wait n` sleeps: n tenths of a second at 60 ticks a second."""
-    duration = number("wait", tenths)
-    if not 0 <= duration < float("inf"):
-        raise doesnt_like("wait", tenths)
-    return round(duration * TICKS_PER_TENTH)
 
 
 @dataclass(eq=False)

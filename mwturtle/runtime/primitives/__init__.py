@@ -10,9 +10,11 @@ from collections.abc import Callable, Generator
 from dataclasses import dataclass
 from typing import Any
 
-from ...errors import LogoError
 from ...language.treeify import Arity
-from ...language.values import quoted_form
+from ..inputs import doesnt_like
+
+# `doesnt_like` lives in runtime/inputs.py; a family may still take it from here.
+__all__ = ["PRIMITIVES", "Primitive", "Steps", "all_primitives", "doesnt_like", "primitive"]
 
 
 @dataclass(frozen=True)
@@ -88,10 +90,3 @@ def all_primitives() -> dict[str, Primitive]:
     )
 
     return PRIMITIVES
-
-
-def doesnt_like(name: str, value: Any) -> LogoError:
-    """The error for an input of the wrong kind, worded as Logo does."""
-    if value is None:
-        return LogoError("custom", text=f"{name} got no input (something didn't output)")
-    return LogoError("doesnt_like", name=name, value=quoted_form(value))

@@ -13,23 +13,14 @@ from typing import Any
 from ...errors import LogoError
 from ...language.compiler import OutputSignal, StopSignal
 from ...language.values import Value
-from . import Steps, doesnt_like, primitive
-from .logic import truth
-from .math import number
+from ..inputs import doesnt_like, repeat_count, truth
+from . import Steps, primitive
 
 
 def _body(name: str, value: Value) -> tuple:
     if type(value) is tuple:
         return value
     raise doesnt_like(name, value)
-
-
-def repeat_count(value: Value) -> int:
-    """Gives how many times `repeat` runs: a whole number, 0 or more (as UCBLogo)."""
-    count = number("repeat", value)
-    if (type(count) is float and not count.is_integer()) or count < 0:
-        raise doesnt_like("repeat", value)
-    return int(count)
 
 
 @primitive("run", arity=(1, 1, 1), outputs=None, needs_runtime=True, runs=(0,))

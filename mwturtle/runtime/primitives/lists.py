@@ -8,8 +8,8 @@ from __future__ import annotations
 from typing import Any
 
 from ...language.values import FALSE, TRUE, Value, as_number, equal, format_value, logo_bool
-from . import doesnt_like, primitive
-from .math import integer
+from ..inputs import doesnt_like, integer
+from . import primitive
 
 
 def _word_text(value: Value) -> str:

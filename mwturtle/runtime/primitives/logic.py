@@ -5,22 +5,8 @@ from __future__ import annotations
 from typing import Any
 
 from ...language.values import FALSE, TRUE, Value, equal, logo_bool
-from . import Steps, doesnt_like, primitive
-
-
-def truth(value: Any, name: str = "if") -> bool:
-    """Gives the Python bool of a Logo truth value, or raises `name doesn't like ...`."""
-    if value is TRUE:
-        return True
-    if value is FALSE:
-        return False
-    if type(value) is str:
-        lowered = value.lower()
-        if lowered == TRUE:
-            return True
-        if lowered == FALSE:
-            return False
-    raise doesnt_like(name, value)
+from ..inputs import truth
+from . import Steps, primitive
 
 
 @primitive("and", arity=(0, 2, -1), needs_runtime=True, runs=(-1,))

@@ -1,181 +1,20 @@
-"""Arithmetic and comparison: the infix operators of compiled code and the math primitives.
+"""Arithmetic: the math primitives (the infix operators of generated code are in
+`runtime/operators.py`).
 
 Integers stay integers while they fit in 64 bits (as in UCBLogo), then become floats.
-Angles are in degrees. The operator helpers try the plain Python operation first and only
-look at types when the result is not a number, which keeps `:n - 1` one call.
+Angles are in degrees.
 """
 
 from __future__ import annotations
 
 import math
-import operator
 import random as _random_module
-from collections.abc import Callable
 from typing import Any
 
-from ...language.values import FALSE, TRUE, Value, as_number, equal
-from . import doesnt_like, primitive
-
-_INT64 = 2**63
-
-
-def number(name: str, value: Value) -> int | float:
-    """Gives the value as a number, or raises `name doesn't like ... as input`."""
-    if value.__class__ is int or value.__class__ is float:
-        return value
-    converted = as_number(value) if value.__class__ is str else None
-    if converted is None:
-        raise doesnt_like(name, value)
-    return converted
-
-
-def integer(name: str, value: Value) -> int:
-    """Gives the value as an integer (3.0 is 3), or raises the Logo error."""
-    converted = number(name, value)
-    if converted.__class__ is int:
-        return converted
-    if not float.is_integer(converted):  # a float: `number` gives only int and float
-        raise doesnt_like(name, value)
-    return int(converted)
-
-
-def _fit(result: int | float) -> int | float:
-    if type(result) is int and not -_INT64 <= result < _INT64:
-        return float(result)
-    return result
-
-
-# --- infix operators (named in compiler.OPERATORS) -------------------------------------------
-
-
-def _slow(op: str, a: Value, b: Value) -> int | float:
-    x, y = number(op, a), number(op, b)
-    if op == "+":
-        return _fit(x + y)
-    if op == "-":
-        return _fit(x - y)
-    if op == "*":
-        return _fit(x * y)
-    return op_div(x, y)
-
-
-def op_add(a: Any, b: Any) -> Any:
-    try:
-        result = a + b
-    except TypeError:
-        return _slow("+", a, b)
-    if result.__class__ is int:
-        # Literal bounds, not _INT64: a constant is cheaper than a global on this hot path.
-        if -9223372036854775808 <= result <= 9223372036854775807:
-            return result
-        return float(result)
-    if result.__class__ is float:
-        return result
-    return _slow("+", a, b)
-
-
-def op_sub(a: Any, b: Any) -> Any:
-    try:
-        result = a - b
-    except TypeError:
-        return _slow("-", a, b)
-    if result.__class__ is int:
-        # Literal bounds, not _INT64: a constant is cheaper than a global on this hot path.
-        if -9223372036854775808 <= result <= 9223372036854775807:
-            return result
-        return float(result)
-    if result.__class__ is float:
-        return result
-    return _slow("-", a, b)
-
-
-def op_mul(a: Any, b: Any) -> Any:
-    if (a.__class__ is float or a.__class__ is int) and (
-        b.__class__ is float or b.__class__ is int
-    ):
-        return _fit(a * b)
-    return _slow("*", a, b)
-
-
-def op_div(a: Any, b: Any) -> Any:
-    if not (a.__class__ is float or a.__class__ is int) or not (
-        b.__class__ is float or b.__class__ is int
-    ):
-        return _slow("/", a, b)
-    if b == 0:
-        raise doesnt_like("/", b)
-    return a / b
-
-
-def op_neg(a: Any) -> Any:
-    if a.__class__ is int or a.__class__ is float:
-        return -a
-    return -number("-", a)
-
-
-def _compare(op: str, a: Any, b: Any) -> tuple[int | float, int | float]:
-    a_is_number = a.__class__ is int or a.__class__ is float
-    if a_is_number and (b.__class__ is int or b.__class__ is float):
-        return a, b
-    return number(op, a), number(op, b)
-
-
-def _comparison(op: str, compare: Callable[[Any, Any], bool]) -> tuple[Callable, Callable]:
-    """Gives the two forms of an ordering operator: a Python bool (for `if` tests) and
-    a Logo word (for values)."""
-
-    def as_bool(a: Any, b: Any) -> bool:
-        x, y = _compare(op, a, b)
-        return compare(x, y)
-
-    def as_word(a: Any, b: Any) -> str:
-        return TRUE if as_bool(a, b) else FALSE
-
-    return as_bool, as_word
-
-
-op_lt_b, op_lt = _comparison("<", operator.lt)
-op_gt_b, op_gt = _comparison(">", operator.gt)
-op_le_b, op_le = _comparison("<=", operator.le)
-op_ge_b, op_ge = _comparison(">=", operator.ge)
-
-
-def op_eq_b(a: Any, b: Any) -> bool:
-    return equal(a, b)
-
-
-def op_ne_b(a: Any, b: Any) -> bool:
-    return not equal(a, b)
-
-
-def op_eq(a: Any, b: Any) -> str:
-    return TRUE if equal(a, b) else FALSE
-
-
-def op_ne(a: Any, b: Any) -> str:
-    return FALSE if equal(a, b) else TRUE
-
-
-OPERATOR_FUNCTIONS = {
-    "_add": op_add,
-    "_sub": op_sub,
-    "_mul": op_mul,
-    "_div": op_div,
-    "_neg": op_neg,
-    "_eq": op_eq,
-    "_ne": op_ne,
-    "_lt": op_lt,
-    "_gt": op_gt,
-    "_le": op_le,
-    "_ge": op_ge,
-    "_eq_b": op_eq_b,
-    "_ne_b": op_ne_b,
-    "_lt_b": op_lt_b,
-    "_gt_b": op_gt_b,
-    "_le_b": op_le_b,
-    "_ge_b": op_ge_b,
-}
-
+from ...language.values import Value
+from ..inputs import doesnt_like, integer, number
+from ..operators import fit, op_div
+from . import primitive
 
 # --- primitives ----------------------------------------------------------------------------
 
@@ -186,13 +25,13 @@ def sum_(*values: Value) -> int | float:
     total: int | float = 0
     for value in values:
         total += number("sum", value)
-    return _fit(total)
+    return fit(total)
 
 
 @primitive("difference", arity=(2, 2, 2))
 def difference(a: Value, b: Value) -> int | float:
     """difference a b: a minus b. Infix: a - b."""
-    return _fit(number("difference", a) - number("difference", b))
+    return fit(number("difference", a) - number("difference", b))
 
 
 @primitive("product", arity=(0, 2, -1))
@@ -200,7 +39,7 @@ def product(*values: Value) -> int | float:
     """product a b, (product a b c ...): the product of its inputs. Infix: a * b."""
     result: int | float = 1
     for value in values:
-        result = _fit(result * number("product", value))
+        result = fit(result * number("product", value))
     return result
 
 
@@ -240,7 +79,7 @@ def modulo(a: Value, b: Value) -> int | float:
 @primitive("minus", arity=(1, 1, 1))
 def minus(a: Value) -> int | float:
     """minus a: the negative of a (minus 3 + 4 is -7; - 3 + 4 is 1)."""
-    return _fit(-number("minus", a))
+    return fit(-number("minus", a))
 
 
 @primitive("abs", arity=(1, 1, 1))
@@ -255,7 +94,7 @@ def int_(a: Value) -> int | float:
     value = number("int", a)
     if isinstance(value, float) and not math.isfinite(value):
         raise doesnt_like("int", a)
-    return _fit(int(value))
+    return fit(int(value))
 
 
 @primitive("round", arity=(1, 1, 1))
@@ -264,7 +103,7 @@ def round_(a: Value) -> int | float:
     value = number("round", a)
     if isinstance(value, float) and not math.isfinite(value):
         raise doesnt_like("round", a)
-    return _fit(math.floor(abs(value) + 0.5) * (1 if value >= 0 else -1))
+    return fit(math.floor(abs(value) + 0.5) * (1 if value >= 0 else -1))
 
 
 @primitive("sqrt", arity=(1, 1, 1))
@@ -294,7 +133,7 @@ def power(a: Value, b: Value) -> int | float:
             and exponent >= 0
             and (abs(base).bit_length() - 1) * exponent < 64
         ):
-            return _fit(base**exponent)
+            return fit(base**exponent)
         return float(base) ** float(exponent)
     except OverflowError:
         odd = float(exponent).is_integer() and int(exponent) % 2 == 1

@@ -11,8 +11,8 @@ from typing import Any
 
 from ...errors import LogoError
 from ...language.values import Value
-from ..scheduler import wait_ticks
-from . import doesnt_like, primitive
+from ..inputs import doesnt_like, wait_ticks
+from . import primitive
 
 
 def _world(runtime: Any, name: str) -> Any:

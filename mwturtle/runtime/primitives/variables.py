@@ -6,7 +6,8 @@ from typing import Any
 
 from ...errors import LogoError
 from ...language.values import Value, logo_bool
-from . import doesnt_like, primitive
+from ..inputs import doesnt_like
+from . import primitive
 
 
 def _name(primitive_name: str, value: Value) -> str:

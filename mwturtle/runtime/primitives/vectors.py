@@ -14,8 +14,8 @@ import math
 
 from ...errors import LogoError
 from ...language.values import Value, quoted_form
-from . import doesnt_like, primitive
-from .math import number
+from ..inputs import doesnt_like, number
+from . import primitive
 
 Vector = tuple[int | float, ...]
 

@@ -16,8 +16,8 @@ import math
 from typing import Any
 
 from ...language.values import Value
-from ...runtime.primitives import Primitive, doesnt_like, primitive
-from ...runtime.primitives.math import number
+from ...runtime.inputs import doesnt_like, number
+from ...runtime.primitives import Primitive, primitive
 from ..turtle import Turtle
 
 WORLD_PRIMITIVES: dict[str, Primitive] = {}

@@ -10,8 +10,7 @@ from typing import Any
 
 from ...errors import LogoError
 from ...language.values import FALSE, TRUE, Value, logo_bool, quoted_form
-from ...runtime.primitives import doesnt_like
-from ...runtime.primitives.math import integer
+from ...runtime.inputs import doesnt_like, integer
 from ..dynamics import INTEGRATORS, MAX_SUBSTEPS, Dynamics
 from . import current_turtle, finite_input, number_out, point_input, world_primitive
 

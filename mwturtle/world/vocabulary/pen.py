@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from ...language.values import FALSE, TRUE, Value, logo_bool
-from ...runtime.primitives import doesnt_like
+from ...runtime.inputs import doesnt_like
 from ..colors import color_number
 from ..turtle import PEN_DOWN, PEN_ERASE, PEN_UP
 from . import current_turtle, finite_input, number_out, world_primitive

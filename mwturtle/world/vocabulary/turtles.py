@@ -6,7 +6,8 @@ from typing import Any
 
 from ...errors import LogoError
 from ...language.values import Value
-from ...runtime.primitives import Steps, doesnt_like
+from ...runtime.inputs import doesnt_like
+from ...runtime.primitives import Steps
 from . import current_turtle, name_input, world_primitive
 
 
