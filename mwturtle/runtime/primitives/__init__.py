@@ -1,12 +1,15 @@
 """The primitive table: name → arity, whether it outputs, and the Python function.
 
 Each family module registers its primitives with `@primitive(...)` when imported;
-`all_primitives()` imports them all and gives the table.
+`all_primitives()` imports every module of this package (a new family is a new file, listed
+nowhere) and gives the table.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Generator
+import importlib
+import pkgutil
+from collections.abc import Callable, Generator, Iterable
 from dataclasses import dataclass
 from typing import Any
 
@@ -69,6 +72,10 @@ def primitive(
             runs=runs,
         )
         for name in names:
+            known = target.get(name)
+            if known is not None and known.function.__module__ != function.__module__:
+                # Two families giving one name: which one wins would hang on import order.
+                raise ValueError(f"{name} is a primitive of {known.function.__module__} already")
             target[name] = entry
         return function
 
@@ -77,16 +84,22 @@ def primitive(
 
 def all_primitives() -> dict[str, Primitive]:
     """Gives the whole table, every family loaded."""
-    # Imported here, not at the top: the family modules import this one for `primitive`.
-    from . import (  # noqa: F401, PLC0415
-        control,
-        lists,
-        logic,
-        math,
-        output,
-        processes,
-        variables,
-        vectors,
-    )
+    return load_families(__name__, __path__, PRIMITIVES)
 
-    return PRIMITIVES
+
+def load_families(
+    package: str, path: Iterable[str], table: dict[str, Primitive]
+) -> dict[str, Primitive]:
+    """Imports every module of a package of primitive families (not `_private` ones) and
+    gives the table they fill, in a fixed order: by family name, then as each family's
+    source lists them (whichever family happened to be imported first)."""
+    families = sorted(
+        module.name for module in pkgutil.iter_modules(path) if not module.name.startswith("_")
+    )
+    # Imported here, not at the top: the family modules import their package for `primitive`.
+    for family in families:
+        importlib.import_module(f"{package}.{family}")
+    rank = {f"{package}.{family}": index for index, family in enumerate(families)}
+    return dict(
+        sorted(table.items(), key=lambda item: rank.get(item[1].function.__module__, -1))
+    )

@@ -5,9 +5,9 @@ Motion, pen and position primitives work in the current turtle's own plane; `abs
 that turtle, `transfix` shows the page from the current turtle's point of view.
 
 These register in `WORLD_PRIMITIVES`, which a `Project` adds to the language's table; the
-families are modules of this package (`turtles`, `motion`, `pen`, `page`, `planes`,
-`mechanics`), loaded by `world_primitives()`. This module holds the table and the input
-helpers they share.
+families are the modules of this package (`turtles`, `motion`, `pen`, `page`, `planes`,
+`mechanics`, and any new file), found and loaded by `world_primitives()`. This module holds
+the table and the input helpers they share.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from typing import Any
 
 from ...language.values import Value
 from ...runtime.inputs import doesnt_like, number
-from ...runtime.primitives import Primitive, primitive
+from ...runtime.primitives import Primitive, load_families, primitive
 from ..turtle import Turtle
 
 WORLD_PRIMITIVES: dict[str, Primitive] = {}
@@ -60,8 +60,6 @@ def number_out(value: float) -> int | float:
 
 
 def world_primitives() -> dict[str, Primitive]:
-    """Gives the whole table of the world's vocabulary, every family loaded."""
-    # Imported here: each family imports this module for `world_primitive`.
-    from . import mechanics, motion, page, pen, planes, turtles  # noqa: F401, PLC0415
-
-    return WORLD_PRIMITIVES
+    """Gives the whole table of the world's vocabulary, every family (each module of this
+    package) loaded."""
+    return load_families(__name__, __path__, WORLD_PRIMITIVES)
