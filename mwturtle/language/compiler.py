@@ -14,9 +14,9 @@ compiled on demand (and cached by value); `output` and `stop` inside them travel
 Every generated expression keeps a span back to its tree node: when something fails, the
 traceback's instruction position leads back to the Logo line and column (`locate`).
 
-Namespace names the generated code expects: ``_V`` the variables, ``_RT`` the runtime
-(``repcount``), ``_ops`` helpers (``_add`` ... ``_truth``), ``P_<name>`` primitives and
-``U_<name>`` user procedures.
+The names generated code expects (``_V`` the variables, ``_RT`` the runtime, helpers
+``_add`` ... ``_truth``, ``P_<name>`` primitives, ``U_<name>`` user procedures) are declared
+in one table, `runtime/namespace.py`; its test checks every name written here is there.
 """
 
 from __future__ import annotations

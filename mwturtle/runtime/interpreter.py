@@ -32,13 +32,11 @@ from ..language.sourcemap import locate
 from ..language.treeify import Arity
 from ..language.values import Value, show_form
 from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
-from .inputs import repeat_count, truth, wait_ticks
 from .interrupts import Interrupts
 from .listcache import ListCache, value_key
-from .operators import OPERATOR_FUNCTIONS
+from .namespace import dont_say, new_namespace
 from .primitives import Primitive, all_primitives
-from .trampoline import run_plainly
-from .variables import UNBOUND, Variables, make_local, restore
+from .variables import Bindings, Variables, make_local
 
 # Plain Logo recursion runs on Python frames, which since 3.11 take no C stack: 10 000 nested
 # Logo calls must work. Set once, when the interpreter is first imported, never lowered (it
@@ -63,27 +61,6 @@ class Procedure:
         return Arity(count, count, count)
 
 
-def _dont_say(value: Value) -> None:
-    raise LogoError("dont_say", value=show_form(value))
-
-
-def _didnt_output(name: str, caller: str) -> None:
-    raise LogoError("didnt_output", name=name, caller=caller)
-
-
-def _no_input(procedure: str, variable: str) -> None:
-    raise LogoError("custom", text=f"{procedure} got no value for :{variable}")
-
-
-def _raise_output(value: Value) -> None:
-    raise OutputSignal(value)
-
-
-def _fault(kind: str, hint: str | None = None, **data: Any) -> None:
-    # Any, as LogoError's own **data: a Fault's words (`name`, `text`) go through as they are.
-    raise LogoError(kind, hint=hint, **data)
-
-
 class Interpreter(Environment):
     """Runs Logo source: keeps procedures and variables between runs."""
 
@@ -96,11 +73,11 @@ class Interpreter(Environment):
         self.last_error: LogoError | None = None
         # Values hidden by `local`/`let` typed in a cell: never restored, as in UCBLogo a
         # top-level local is in effect a global.
-        self.toplevel_saved: list[tuple[str, Any]] = []
+        self.toplevel_saved: Bindings = []
         # The saved-values lists of the running procedures that use `local`/`let`.
-        self.local_frames: list[list[tuple[str, Any]]] = []
+        self.local_frames: list[Bindings] = []
         # Bindings made by generator-mode code: the running process's own list.
-        self.main_bindings: list[tuple[str, Any]] = []
+        self.main_bindings: Bindings = []
         self.bindings = self.main_bindings
         self.in_process = False
         self.interrupts = Interrupts()
@@ -113,7 +90,7 @@ class Interpreter(Environment):
             name: PrimitiveInfo(entry.name, entry.arity, entry.outputs, entry.runs)
             for name, entry in self.primitives.items()
         }
-        self.namespace = self._new_namespace()
+        self.namespace = new_namespace(self, self.variables, self.primitives)
         self.compiler = Compiler(self, self.namespace)
         self.generation = 0
         self._new_generation()
@@ -131,40 +108,6 @@ class Interpreter(Environment):
         return self._primitive_info.get(name)
 
     # --- namespace -----------------------------------------------------------------------
-
-    def _new_namespace(self) -> dict[str, Any]:
-        """Gives the namespace generated code runs in: helpers, operators, primitives."""
-        namespace: dict[str, Any] = {
-            "__builtins__": {"range": range, "float": float, "len": len},
-            "_V": self.variables,
-            "_RT": self,
-            "_UNBOUND": UNBOUND,
-            "_restore": restore,
-            "_local": make_local,
-            "_dont_say": _dont_say,
-            "_didnt_output": _didnt_output,
-            "_no_input": _no_input,
-            "_fault": _fault,
-            "_raise_output": _raise_output,
-            "_truth": truth,
-            "_repeat_count": repeat_count,
-            "_wait_ticks": wait_ticks,
-            "_OutputSignal": OutputSignal,
-            "_StopSignal": StopSignal,
-            "_LogoError": LogoError,
-            "_list_sources": {},
-            **OPERATOR_FUNCTIONS,
-        }
-        for name, entry in self.primitives.items():
-            function = entry.function
-            if entry.needs_runtime:
-                function = functools.partial(function, self)
-            if entry.runs is not None:
-                # Stepwise: generator mode yields it to the trampoline; plain code drives it.
-                namespace[python_name("S_", name)] = function
-                function = run_plainly(self, function)
-            namespace[python_name("P_", name)] = function
-        return namespace
 
     def _new_generation(self) -> None:
         """Forgets every compiled tree: arities may have changed. The namespace itself stays,
@@ -361,9 +304,9 @@ class Interpreter(Environment):
     def check_result(self, result: Any) -> None:
         """An instruction list run as a command must not leave a value behind."""
         if result is not None:
-            _dont_say(result)
+            dont_say(result)
 
-    def local_target(self) -> list[tuple[str, Any]]:
+    def local_target(self) -> Bindings:
         """Gives where `local` and `let` note the values they hide: the running procedure's
         list, a process's bindings, or the cell's (top-level locals then act as globals)."""
         if self.local_frames:

@@ -13,6 +13,8 @@ from ..errors import LogoError, hint
 from ..language.values import Value
 
 UNBOUND: Any = object()  # what a binding hid when the name had no value before
+# Saved bindings: each name with the value it hid (UNBOUND when it had none), oldest first.
+Bindings = list[tuple[str, Any]]
 
 
 class Variables(dict):
@@ -29,7 +31,7 @@ class Variables(dict):
         raise LogoError("no_value", name=name)
 
 
-def restore(variables: Variables, saved: list[tuple[str, Any]], mark: int = 0) -> None:
+def restore(variables: Variables, saved: Bindings, mark: int = 0) -> None:
     """Puts back the values hidden by the bindings above `mark`, newest first."""
     while len(saved) > mark:
         name, value = saved.pop()
@@ -39,12 +41,12 @@ def restore(variables: Variables, saved: list[tuple[str, Any]], mark: int = 0) -
             variables[name] = value
 
 
-def make_local(variables: Variables, saved: list[tuple[str, Any]], name: str) -> None:
+def make_local(variables: Variables, saved: Bindings, name: str) -> None:
     """Hides the variable's value until the owner of `saved` ends; it has no value now."""
     saved.append((name, variables.pop(name, UNBOUND)))
 
 
-def swap_out(variables: Variables, bindings: list[tuple[str, Any]]) -> list[Any]:
+def swap_out(variables: Variables, bindings: Bindings) -> list[Any]:
     """Takes a suspended process's bindings out of the table; gives their values, newest
     first, for `swap_in`."""
     values = []
@@ -57,7 +59,7 @@ def swap_out(variables: Variables, bindings: list[tuple[str, Any]]) -> list[Any]
     return values
 
 
-def swap_in(variables: Variables, bindings: list[tuple[str, Any]], values: list[Any]) -> None:
+def swap_in(variables: Variables, bindings: Bindings, values: list[Any]) -> None:
     """Puts a resumed process's bindings back, oldest first."""
     for (name, _hidden), value in zip(bindings, reversed(values), strict=True):
         if value is UNBOUND:

@@ -1,0 +1,132 @@
+"""The namespace generated code runs in: every name the compiler writes, declared once.
+
+The compiler (`language/compiler.py`, `forms.py`, `nesting.py`) writes Python text that
+calls these names; `new_namespace` fills an interpreter's namespace from this table, and
+nothing else does. `tests/runtime/test_namespace.py` compiles a corpus of every form and
+checks both ways: every name generated code loads is here, and every name here is loaded.
+
+- `HELPERS`: the same objects for every interpreter (the infix operators, `_truth`, the
+  signals, the errors generated code raises).
+- `_V`, the variable table; `_RT`, the runtime, of which generated code touches only what
+  `GeneratedCodeRuntime` declares (`RUNTIME_MEMBERS`).
+- `P_<name>` a primitive, `S_<name>` the stepwise version of one that runs lists (yielded
+  in generator mode), `U_<name>` a user procedure, `G_<name>` its generator version: see
+  `PREFIXES`; `compiler.python_name` spells `<name>`.
+- `_list_sources`: where each literal list was written (its tokens); the compiler fills it,
+  the runtime reads it, generated code never does.
+
+Generated code also binds names of its own (`GENERATED_LOCALS`, and temporaries `_<stem><n>`),
+which must never be helpers.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Mapping
+from typing import Any, Protocol
+
+from ..errors import LogoError
+from ..language.compiler import OutputSignal, StopSignal, python_name
+from ..language.values import Value, show_form
+from .inputs import repeat_count, truth, wait_ticks
+from .operators import OPERATOR_FUNCTIONS
+from .primitives import Primitive
+from .trampoline import run_plainly
+from .variables import UNBOUND, Bindings, Variables, make_local, restore
+
+
+class GeneratedCodeRuntime(Protocol):
+    """What generated code reads and sets on `_RT`, the runtime."""
+
+    # Bindings made by generator-mode code: the running process's own list.
+    bindings: Bindings
+    # The saved-values lists of the running procedures that use `local`/`let`.
+    local_frames: list[Bindings]
+    repcount: int  # `repcount` outside an inline `repeat`; `repeat` saves and sets it
+    last_error: LogoError | None  # set by an inline `carefully`
+
+    def local_target(self) -> Bindings:
+        """Where `local` and `let` in a list note the values they hide."""
+        ...
+
+
+RUNTIME_MEMBERS = frozenset(
+    {*GeneratedCodeRuntime.__annotations__}
+    | {name for name in vars(GeneratedCodeRuntime) if callable(getattr(GeneratedCodeRuntime, name))
+       and not name.startswith("_")}
+)
+
+
+def dont_say(value: Value) -> None:
+    """An instruction left a value nobody takes."""
+    raise LogoError("dont_say", value=show_form(value))
+
+
+def didnt_output(name: str, caller: str) -> None:
+    raise LogoError("didnt_output", name=name, caller=caller)
+
+
+def no_input(procedure: str, variable: str) -> None:
+    raise LogoError("custom", text=f"{procedure} got no value for :{variable}")
+
+
+def raise_output(value: Value) -> None:
+    raise OutputSignal(value)
+
+
+def fault(kind: str, hint: str | None = None, **data: Any) -> None:
+    # Any, as LogoError's own **data: a Fault's words (`name`, `text`) go through as they are.
+    raise LogoError(kind, hint=hint, **data)
+
+
+HELPERS: Mapping[str, object] = {
+    "_UNBOUND": UNBOUND,  # what a binding hid when the name had no value
+    "_restore": restore,  # puts back what a procedure's bindings hid
+    "_local": make_local,  # `local`, `let`: hides a name's value
+    "_dont_say": dont_say,
+    "_didnt_output": didnt_output,
+    "_no_input": no_input,
+    "_fault": fault,  # a tree that could not be made (`Fault`), raised where it stands
+    "_raise_output": raise_output,  # `output` inside an expression
+    "_truth": truth,  # a condition's true/false
+    "_repeat_count": repeat_count,
+    "_wait_ticks": wait_ticks,
+    "_OutputSignal": OutputSignal,
+    "_StopSignal": StopSignal,
+    "_LogoError": LogoError,  # caught by an inline `carefully`
+    **OPERATOR_FUNCTIONS,  # `_add` ... `_ge_b`: compiler.OPERATORS, BOOL_OPERATORS
+}
+RUNTIME, VARIABLES, LIST_SOURCES = "_RT", "_V", "_list_sources"
+# The only builtins generated code sees: `repeat`'s range, infinite constants, `len(_saved)`.
+BUILTINS: Mapping[str, object] = {"range": range, "float": float, "len": len}
+PREFIXES = {
+    "P_": "a primitive",
+    "S_": "a primitive that runs lists, stepwise (generator mode yields it)",
+    "U_": "a user procedure (compiled at its first call)",
+    "G_": "a user procedure's generator version",
+}
+GENERATED_LOCALS = frozenset({"_saved", "_mark", "_signal", "_error", "_t"})
+
+
+def new_namespace(
+    runtime: GeneratedCodeRuntime, variables: Variables, primitives: Mapping[str, Primitive]
+) -> dict[str, Any]:
+    """Gives the namespace generated code runs in: the helpers, `_V`, `_RT`, and every
+    primitive (`P_`, `S_`); the runtime adds `U_`/`G_` for each procedure it defines."""
+    namespace: dict[str, Any] = {
+        "__builtins__": dict(BUILTINS),
+        VARIABLES: variables,
+        RUNTIME: runtime,
+        LIST_SOURCES: {},
+        **HELPERS,
+    }
+    for name, entry in primitives.items():
+        function = entry.function
+        if entry.needs_runtime:
+            function = functools.partial(function, runtime)
+        if entry.runs is not None:
+            # Stepwise: generator mode yields it to the trampoline; plain code drives it.
+            namespace[python_name("S_", name)] = function
+            function = run_plainly(runtime, function)
+        namespace[python_name("P_", name)] = function
+    return namespace
