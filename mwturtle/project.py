@@ -15,6 +15,7 @@ from typing import Any
 from .errors import LogoError
 from .recording import Recording
 from .runtime.interpreter import Interpreter
+from .runtime.ports import Runtime
 from .world.dynamics import InitialValues, state_of
 from .world.page import REACH, Page
 from .world.vocabulary import world_primitives
@@ -51,9 +52,12 @@ class Project:
         self._build()
 
     def _build(self) -> None:
-        self.interpreter = Interpreter(seed=self.seed, extra_primitives=world_primitives())
-        self.world = World(self.interpreter, _new_recording)
-        self.interpreter.world = self.world
+        self.interpreter: Interpreter[World] = Interpreter(
+            seed=self.seed, extra_primitives=world_primitives(), make_world=_new_world
+        )
+        world = self.interpreter.world
+        assert world is not None  # made by _new_world, just above
+        self.world = world
 
     @property
     def page(self) -> Page:
@@ -286,6 +290,11 @@ def _mass(value: float | None) -> float | None:
     if not (math.isfinite(amount) and amount > 0):
         raise LogoError("custom", text=f"a mass must be more than 0, not {value!r}")
     return amount
+
+
+def _new_world(runtime: Runtime) -> World:
+    """Gives the world of a new interpreter: the project's pages record with `Recording`."""
+    return World(runtime, _new_recording)
 
 
 def _new_recording(width: int, height: int) -> Recording:

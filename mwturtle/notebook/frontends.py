@@ -39,6 +39,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..views.png import render_png
+from ..world.page import Page
 from .serialization import BASE64, BUFFERS
 from .summary import page_summary
 
@@ -106,7 +107,7 @@ class StaticPage:
 
     Displayed where the widget cannot be made; `hint` says why and what to install."""
 
-    def __init__(self, page: Any, observer: str | None, hint: str) -> None:
+    def __init__(self, page: Page, observer: str | None, hint: str) -> None:
         recording = page.recording
         if observer is None:
             index = recording.observer_at()
@@ -137,7 +138,7 @@ def widget_missing_hint(error: ImportError) -> str:
     )
 
 
-def show_static(page: Any, observer: str | None, error: ImportError) -> None:
+def show_static(page: Page, observer: str | None, error: ImportError) -> None:
     """Show a page without its widget: the hint on stderr (every front end shows it), then
     the PNG (see `StaticPage`)."""
     from IPython.display import display  # noqa: PLC0415 - only in a kernel

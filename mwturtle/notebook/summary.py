@@ -7,7 +7,8 @@ compares it): numbers are rounded to two decimals, and nothing holds a memory ad
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import Any
+
+from ..world.page import Page
 
 DECIMALS = 2
 
@@ -30,7 +31,7 @@ def plain_name(name: str) -> str:
     return "".join(c if c.isprintable() else f"\\u{ord(c):04x}" for c in name)
 
 
-def page_summary(page: Any, observer: str | None = None) -> str:
+def page_summary(page: Page, observer: str | None = None) -> str:
     """Give the summary of a page: its name and tick, then one line per turtle with its
     page position, heading, velocity and mass (hidden turtles say so)."""
     head = f"page {plain_name(page.name)}, tick {page.tick}"

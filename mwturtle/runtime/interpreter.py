@@ -1,7 +1,8 @@
 """The interpreter: the procedure table, the variables, and running a cell.
 
-It is the compiler's `Environment` (arity and primitive lookups) and fills the namespace the
-generated code runs in. Definitions are registered before a cell's instructions run, so a
+It is the compiler's `Environment` (arity and primitive lookups), the `Runtime` of the
+primitives, the scheduler and the world (`ports.py`), and `_RT` in the namespace generated
+code runs in (`namespace.py`). Definitions are registered before a cell's instructions run, so a
 cell may call a procedure it defines further down. Any definition starts a new generation:
 a fresh namespace, so every cached tree is treeified again with the new arities.
 """
@@ -13,7 +14,7 @@ import random
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 from ..errors import LogoError, hint
 from ..language import forms  # noqa: F401 - registers the inline control forms
@@ -35,6 +36,7 @@ from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
 from .interrupts import Interrupts
 from .listcache import ListCache, value_key
 from .namespace import dont_say, new_namespace
+from .ports import Runtime, World
 from .primitives import Primitive, all_primitives
 from .variables import Bindings, Variables, make_local
 
@@ -48,6 +50,7 @@ sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
 NESTED_RUN_LIMIT = 2_000
 # An error in a list built at run time quotes the list, up to this many characters.
 RUNNING_LIST_TEXT = 80
+WorldT = TypeVar("WorldT", bound=World)
 
 @dataclass
 class Procedure:
@@ -61,10 +64,19 @@ class Procedure:
         return Arity(count, count, count)
 
 
-class Interpreter(Environment):
-    """Runs Logo source: keeps procedures and variables between runs."""
+class Interpreter(Environment, Generic[WorldT]):
+    """Runs Logo source: keeps procedures and variables between runs.
 
-    def __init__(self, seed: int = 0, extra_primitives: dict[str, Primitive] | None = None) -> None:
+    `make_world`, when given, makes the interpreter's world (pages, turtles, clock) with the
+    interpreter as its runtime, at construction: `Project` gives `world.World`.
+    """
+
+    def __init__(
+        self,
+        seed: int = 0,
+        extra_primitives: dict[str, Primitive] | None = None,
+        make_world: Callable[[Runtime], WorldT] | None = None,
+    ) -> None:
         self.primitives: dict[str, Primitive] = {**all_primitives(), **(extra_primitives or {})}
         self.procedures: dict[str, Procedure] = {}
         self.variables = Variables()
@@ -81,8 +93,6 @@ class Interpreter(Environment):
         self.bindings = self.main_bindings
         self.in_process = False
         self.interrupts = Interrupts()
-        # The world (pages, turtles, clock) when there is one: see `world.World`.
-        self.world: Any = None
         self.on_output: Callable[[str], None] | None = None
         self._output: list[str] = []
         self._run_depth = 0
@@ -94,6 +104,8 @@ class Interpreter(Environment):
         self.compiler = Compiler(self, self.namespace)
         self.generation = 0
         self._new_generation()
+        # Last: the world may look at the runtime it is made for (runtime/ports.py).
+        self.world: WorldT | None = None if make_world is None else make_world(self)
 
     # --- Environment ---------------------------------------------------------------------
 

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Mapping
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from ..errors import LogoError
 from ..language.compiler import OutputSignal, StopSignal, python_name
@@ -33,6 +33,9 @@ from .operators import OPERATOR_FUNCTIONS
 from .primitives import Primitive
 from .trampoline import run_plainly
 from .variables import UNBOUND, Bindings, Variables, make_local, restore
+
+if TYPE_CHECKING:  # the port extends this module's protocol: imported for the types only
+    from .ports import Runtime
 
 
 class GeneratedCodeRuntime(Protocol):
@@ -109,7 +112,7 @@ GENERATED_LOCALS = frozenset({"_saved", "_mark", "_signal", "_error", "_t"})
 
 
 def new_namespace(
-    runtime: GeneratedCodeRuntime, variables: Variables, primitives: Mapping[str, Primitive]
+    runtime: Runtime, variables: Variables, primitives: Mapping[str, Primitive]
 ) -> dict[str, Any]:
     """Gives the namespace generated code runs in: the helpers, `_V`, `_RT`, and every
     primitive (`P_`, `S_`); the runtime adds `U_`/`G_` for each procedure it defines."""

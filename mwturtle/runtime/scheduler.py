@@ -23,6 +23,7 @@ from ..errors import LogoError
 from ..language.values import Value
 from .inputs import truth
 from .listcache import value_key
+from .ports import Owner, Runtime
 from .trampoline import Trampoline
 from .variables import restore, swap_in, swap_out
 
@@ -37,7 +38,7 @@ class Process:
 
     kind: str  # "forever" | "launch" | "every" | "when"
     body: tuple
-    owner: Any
+    owner: Owner  # whom it acts for: the world gave it, the world is handed it back
     step_plain: Callable[[], Any] | None = None
     trampoline: Trampoline | None = None
     condition: tuple | None = None  # a `when` process's condition list
@@ -64,7 +65,7 @@ class ProcessError:
 class Scheduler:
     """The processes of one page, run one round per tick."""
 
-    def __init__(self, runtime: Any) -> None:
+    def __init__(self, runtime: Runtime) -> None:
         self.runtime = runtime
         self.processes: list[Process] = []
         self.errors: deque[ProcessError] = deque(maxlen=KEPT_ERRORS)  # the latest ones
@@ -80,7 +81,7 @@ class Scheduler:
         self,
         kind: str,
         body: tuple,
-        owner: Any,
+        owner: Owner,
         *,
         start_tick: int,
         period: int = 1,
@@ -114,6 +115,7 @@ class Scheduler:
     def _run(self, process: Process, tick: int) -> None:
         runtime = self.runtime
         world = runtime.world
+        assert world is not None  # a scheduler is a page's: there is a world
         held = runtime.interrupts.held
         previous_owner = world.current_owner()
         try:
@@ -200,7 +202,7 @@ class Scheduler:
                 stopped += 1
         return stopped
 
-    def stop_owned_by(self, owner: Any) -> None:
+    def stop_owned_by(self, owner: Owner) -> None:
         """Stops the processes of one turtle (it is being removed)."""
         for process in self.processes:
             if process.owner is owner:
@@ -249,7 +251,7 @@ def _body_loop(
             yield period
 
 
-def _when(runtime: Any, condition: tuple, body: tuple) -> Generator[Any, Any, None]:
+def _when(runtime: Runtime, condition: tuple, body: tuple) -> Generator[Any, Any, None]:
     """A `when` process: each tick test the condition; run the body each time it turns
     from false to true (so a lasting condition fires once, not every tick)."""
     was_true = False

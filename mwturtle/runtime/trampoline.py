@@ -22,9 +22,12 @@ from __future__ import annotations
 
 import contextlib
 from collections.abc import Callable, Generator
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..errors import LogoError
+
+if TYPE_CHECKING:  # the port's module imports the namespace, which imports this one
+    from .ports import Runtime
 
 # How deep procedures that can wait may call each other in one process (a generator is about
 # half a kilobyte: 100 000 levels are some 50 MB). A deeper call is a "Stack overflow".
@@ -36,7 +39,7 @@ Step = Generator[Any, Any, Any]
 class Trampoline:
     """The call stack of one process: generators, the running one last."""
 
-    def __init__(self, runtime: Any) -> None:
+    def __init__(self, runtime: Runtime) -> None:
         self.runtime = runtime
         self.stack: list[Step] = []
         self.sleeps = 0  # how many times the process has slept (a `forever` pass may ask)
@@ -110,7 +113,7 @@ class Trampoline:
             world.set_current_owner(owner)
 
 
-def run_plainly(runtime: Any, stepwise: Callable[..., Step]) -> Callable[..., Any]:
+def run_plainly(runtime: Runtime, stepwise: Callable[..., Step]) -> Callable[..., Any]:
     """Gives the plain version of a stepwise primitive: each list it yields runs at once."""
 
     def plainly(*arguments: Any) -> Any:

@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..errors import LogoError
 from ..language.values import Value, as_number, quoted_form
+from ..runtime.ports import Runtime
 
 if TYPE_CHECKING:
     from .page import Page
@@ -76,7 +77,7 @@ def state_of(turtle: Turtle) -> dict[str, Any]:
 class Dynamics:
     """The dynamics of one page: its integrator, its sub-steps, and the step itself."""
 
-    def __init__(self, runtime: Any) -> None:
+    def __init__(self, runtime: Runtime) -> None:
         self.runtime = runtime
         self.integrator = "euler"
         self.substeps = 1
@@ -147,6 +148,7 @@ class Dynamics:
         if not bodies:
             return
         world = self.runtime.world
+        assert world is not None  # the dynamics are a page's: there is a world
         previous_owner = world.current_owner()
         runtime = self.runtime
         was_in_process = runtime.in_process
@@ -179,6 +181,7 @@ class Dynamics:
         fixed one)."""
         runtime = self.runtime
         world = runtime.world
+        assert world is not None
         call = runtime.call_procedure
         accelerations = []
         for turtle in bodies:

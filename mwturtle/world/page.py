@@ -19,6 +19,7 @@ import numpy as np
 
 from ..errors import LogoError
 from ..language.values import show_form
+from ..runtime.ports import Runtime
 from ..runtime.scheduler import Scheduler
 from .colors import color_number
 from .dynamics import Dynamics
@@ -50,7 +51,7 @@ class Page:
     def __init__(
         self,
         name: str,
-        runtime: Any,
+        runtime: Runtime,
         make_recording: Callable[[int, int], Any],
         width: int = DEFAULT_WIDTH,
         height: int = DEFAULT_HEIGHT,

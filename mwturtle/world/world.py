@@ -1,7 +1,8 @@
 """The world of a project: its pages, the current page and the current turtle.
 
-It is what the runtime knows as `runtime.world`: the clock (`tick`, `run_ticks`), the
-current page's `scheduler`, and who the running code talks to (`current_owner`). The
+It is what the runtime knows as `runtime.world`, through the port `runtime.ports.World`: the
+clock (`tick`, `run_ticks`), the current page's `scheduler`, and who the running code talks
+to (`current_owner`). The
 current turtle is per page: going to another page talks to the turtle last used there.
 """
 
@@ -11,6 +12,7 @@ from collections.abc import Callable
 from typing import Any
 
 from ..errors import LogoError
+from ..runtime.ports import Owner, Runtime
 from ..runtime.scheduler import Scheduler
 from .page import Page
 from .turtle import Turtle
@@ -19,7 +21,7 @@ from .turtle import Turtle
 class World:
     """Pages with turtles; one is current."""
 
-    def __init__(self, runtime: Any, make_recording: Callable[[int, int], Any]) -> None:
+    def __init__(self, runtime: Runtime, make_recording: Callable[[int, int], Any]) -> None:
         self.runtime = runtime
         self.make_recording = make_recording
         self.pages: dict[str, Page] = {}
@@ -47,7 +49,10 @@ class World:
     def current_owner(self) -> Turtle | None:
         return self.page.current
 
-    def set_current_owner(self, turtle: Turtle | None) -> None:
+    def set_current_owner(self, turtle: Owner) -> None:
+        # The runtime hands back what `current_owner` gave it (runtime/ports.py, `Owner`).
+        if turtle is not None and not isinstance(turtle, Turtle):
+            raise TypeError(f"a turtle or None, not {turtle!r}")
         page = self.page
         page.current = turtle
         if turtle is not None:

@@ -8,12 +8,11 @@ same code runs plainly or in a process that waits (`runtime/trampoline.py`).
 
 from __future__ import annotations
 
-from typing import Any
-
 from ...errors import LogoError
 from ...language.compiler import OutputSignal, StopSignal
 from ...language.values import Value
 from ..inputs import doesnt_like, repeat_count, truth
+from ..ports import Runtime
 from . import Steps, primitive
 
 
@@ -24,7 +23,7 @@ def _body(name: str, value: Value) -> tuple:
 
 
 @primitive("run", arity=(1, 1, 1), outputs=None, needs_runtime=True, runs=(0,))
-def run(runtime: Any, instructions: Value) -> Steps:
+def run(runtime: Runtime, instructions: Value) -> Steps:
     """run list: run the instructions; if they give a value, run outputs it."""
     if type(instructions) is not tuple:
         instructions = (instructions,)
@@ -32,14 +31,14 @@ def run(runtime: Any, instructions: Value) -> Steps:
 
 
 @primitive("runresult", arity=(1, 1, 1), needs_runtime=True, runs=(0,))
-def runresult(runtime: Any, instructions: Value) -> Steps:
+def runresult(runtime: Runtime, instructions: Value) -> Steps:
     """runresult list: [] if the instructions give no value, else [value]."""
     result = yield _body("runresult", instructions)
     return () if result is None else (result,)
 
 
 @primitive("if", arity=(2, 2, 2), outputs=None, needs_runtime=True, runs=(1,))
-def if_(runtime: Any, condition: Value, instructions: Value) -> Steps:
+def if_(runtime: Runtime, condition: Value, instructions: Value) -> Steps:
     """if condition [instructions]: run the instructions when the condition is true."""
     if truth(condition, "if"):
         return (yield _body("if", instructions))
@@ -47,14 +46,14 @@ def if_(runtime: Any, condition: Value, instructions: Value) -> Steps:
 
 
 @primitive("ifelse", arity=(3, 3, 3), outputs=None, needs_runtime=True, runs=(1, 2))
-def ifelse(runtime: Any, condition: Value, when_true: Value, when_false: Value) -> Steps:
+def ifelse(runtime: Runtime, condition: Value, when_true: Value, when_false: Value) -> Steps:
     """ifelse condition [a] [b]: run a when true, b when false; outputs what it outputs."""
     chosen = when_true if truth(condition, "ifelse") else when_false
     return (yield _body("ifelse", chosen))
 
 
 @primitive("repeat", arity=(2, 2, 2), outputs=False, needs_runtime=True, runs=(1,))
-def repeat(runtime: Any, times: Value, instructions: Value) -> Steps:
+def repeat(runtime: Runtime, times: Value, instructions: Value) -> Steps:
     """repeat n [instructions]: run the instructions n times; repcount counts 1, 2, ..."""
     block = _body("repeat", instructions)
     saved = runtime.repcount
@@ -67,13 +66,13 @@ def repeat(runtime: Any, times: Value, instructions: Value) -> Steps:
 
 
 @primitive("repcount", arity=(0, 0, 0), needs_runtime=True)
-def repcount(runtime: Any) -> int:
+def repcount(runtime: Runtime) -> int:
     """repcount: how many times the innermost repeat has run, this time included."""
     return runtime.repcount
 
 
 @primitive("while", arity=(2, 2, 2), outputs=False, needs_runtime=True, runs=(0, 1))
-def while_(runtime: Any, condition: Value, instructions: Value) -> Steps:
+def while_(runtime: Runtime, condition: Value, instructions: Value) -> Steps:
     """while [condition] [instructions]: run the instructions as long as the condition
     is true, testing it before each time."""
     test, block = _body("while", condition), _body("while", instructions)
@@ -82,7 +81,7 @@ def while_(runtime: Any, condition: Value, instructions: Value) -> Steps:
 
 
 @primitive("until", arity=(2, 2, 2), outputs=False, needs_runtime=True, runs=(0, 1))
-def until(runtime: Any, condition: Value, instructions: Value) -> Steps:
+def until(runtime: Runtime, condition: Value, instructions: Value) -> Steps:
     """until [condition] [instructions]: run the instructions until the condition is
     true, testing it before each time."""
     test, block = _body("until", condition), _body("until", instructions)
@@ -103,7 +102,7 @@ def stop() -> None:
 
 
 @primitive("carefully", arity=(2, 2, 2), outputs=False, needs_runtime=True, runs=(0, 1))
-def carefully(runtime: Any, attempt: Value, recovery: Value) -> Steps:
+def carefully(runtime: Runtime, attempt: Value, recovery: Value) -> Steps:
     """carefully [instructions] [if-error]: run the instructions; if one fails, run
     if-error instead of stopping (errormessage tells what went wrong)."""
     try:
@@ -114,7 +113,7 @@ def carefully(runtime: Any, attempt: Value, recovery: Value) -> Steps:
 
 
 @primitive("errormessage", arity=(0, 0, 0), needs_runtime=True)
-def errormessage(runtime: Any) -> str:
+def errormessage(runtime: Runtime) -> str:
     """errormessage: the message of the last error caught by carefully."""
     return "" if runtime.last_error is None else runtime.last_error.message
 

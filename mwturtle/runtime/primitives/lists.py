@@ -5,10 +5,9 @@ Lists are tuples and words are strings (numbers are words too: `first 123` is 1)
 
 from __future__ import annotations
 
-from typing import Any
-
 from ...language.values import FALSE, TRUE, Value, as_number, equal, format_value, logo_bool
 from ..inputs import doesnt_like, integer
+from ..ports import Runtime
 from . import primitive
 
 
@@ -173,7 +172,7 @@ def reverse(thing: Value) -> Value:
 
 
 @primitive("pick", arity=(1, 1, 1), needs_runtime=True)
-def pick(runtime: Any, thing: Value) -> Value:
+def pick(runtime: Runtime, thing: Value) -> Value:
     """pick list: one item of the list (or character of a word), chosen at random."""
     sequence = thing if type(thing) is tuple else _word_text(thing)
     if not sequence:

@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from ...language.values import FALSE, TRUE, Value, equal, logo_bool
 from ..inputs import truth
+from ..ports import Runtime
 from . import Steps, primitive
 
 
 @primitive("and", arity=(0, 2, -1), needs_runtime=True, runs=(-1,))
-def and_(runtime: Any, *values: Value) -> Steps:
+def and_(runtime: Runtime, *values: Value) -> Steps:
     """and a b, (and a b c ...): true if every input is true. A list input is run only
     when the ones before it were true."""
     for value in values:
@@ -20,7 +19,7 @@ def and_(runtime: Any, *values: Value) -> Steps:
 
 
 @primitive("or", arity=(0, 2, -1), needs_runtime=True, runs=(-1,))
-def or_(runtime: Any, *values: Value) -> Steps:
+def or_(runtime: Runtime, *values: Value) -> Steps:
     """or a b, (or a b c ...): true if any input is true. A list input is run only when
     the ones before it were false."""
     for value in values:

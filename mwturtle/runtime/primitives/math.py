@@ -14,6 +14,7 @@ from typing import Any
 from ...language.values import Value
 from ..inputs import doesnt_like, integer, number
 from ..operators import fit, op_div
+from ..ports import Runtime
 from . import primitive
 
 # --- primitives ----------------------------------------------------------------------------
@@ -198,7 +199,7 @@ def pi() -> float:
 
 
 @primitive("random", arity=(1, 1, 2), needs_runtime=True)
-def random(runtime: Any, a: Value, b: Value | None = None) -> int:
+def random(runtime: Runtime, a: Value, b: Value | None = None) -> int:
     """random n: a whole number from 0 to n - 1; (random a b): from a to b inclusive."""
     rng: _random_module.Random = runtime.random
     if b is None:
@@ -213,6 +214,6 @@ def random(runtime: Any, a: Value, b: Value | None = None) -> int:
 
 
 @primitive("rerandom", arity=(0, 0, 1), outputs=False, needs_runtime=True)
-def rerandom(runtime: Any, seed: Value | None = None) -> None:
+def rerandom(runtime: Runtime, seed: Value | None = None) -> None:
     """rerandom, (rerandom seed): restart the random numbers, so they repeat."""
     runtime.random.seed(0 if seed is None else integer("rerandom", seed))

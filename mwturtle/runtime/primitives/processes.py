@@ -12,10 +12,11 @@ from typing import Any
 from ...errors import LogoError
 from ...language.values import Value
 from ..inputs import doesnt_like, wait_ticks
+from ..ports import Runtime
 from . import primitive
 
 
-def _world(runtime: Any, name: str) -> Any:
+def _world(runtime: Runtime, name: str) -> Any:
     if runtime.world is None:
         raise LogoError("custom", text=f"{name} needs a page: use a Project")
     return runtime.world
@@ -27,7 +28,7 @@ def _list(name: str, value: Value) -> tuple:
     return value
 
 
-def _launch(runtime: Any, kind: str, body: tuple, **options: Any) -> None:
+def _launch(runtime: Runtime, kind: str, body: tuple, **options: Any) -> None:
     world = _world(runtime, kind)
     world.scheduler.launch(
         kind, body, world.current_owner(), start_tick=world.tick + 1, **options
@@ -35,20 +36,20 @@ def _launch(runtime: Any, kind: str, body: tuple, **options: Any) -> None:
 
 
 @primitive("forever", arity=(1, 1, 1), outputs=False, needs_runtime=True)
-def forever(runtime: Any, body: Value) -> None:
+def forever(runtime: Runtime, body: Value) -> None:
     """forever [instructions]: start a process that runs the instructions once every tick,
     for the current turtle, until cancelled; it returns at once."""
     _launch(runtime, "forever", _list("forever", body))
 
 
 @primitive("launch", arity=(1, 1, 1), outputs=False, needs_runtime=True)
-def launch(runtime: Any, body: Value) -> None:
+def launch(runtime: Runtime, body: Value) -> None:
     """launch [instructions]: run the instructions once, as a process of their own."""
     _launch(runtime, "launch", _list("launch", body))
 
 
 @primitive("every", arity=(2, 2, 2), outputs=False, needs_runtime=True)
-def every(runtime: Any, tenths: Value, body: Value) -> None:
+def every(runtime: Runtime, tenths: Value, body: Value) -> None:
     """every n [instructions]: a process that runs the instructions every n tenths of a
     second (6·n ticks)."""
     period = wait_ticks(tenths)
@@ -58,14 +59,14 @@ def every(runtime: Any, tenths: Value, body: Value) -> None:
 
 
 @primitive("when", arity=(2, 2, 2), outputs=False, needs_runtime=True)
-def when(runtime: Any, condition: Value, body: Value) -> None:
+def when(runtime: Runtime, condition: Value, body: Value) -> None:
     """when [condition] [instructions]: a process that tests the condition every tick and
     runs the instructions each time it becomes true."""
     _launch(runtime, "when", _list("when", body), condition=_list("when", condition))
 
 
 @primitive("wait", arity=(1, 1, 1), outputs=False, needs_runtime=True)
-def wait(runtime: Any, tenths: Value) -> None:
+def wait(runtime: Runtime, tenths: Value) -> None:
     """wait n: wait n tenths of a second (6·n ticks). In a process the process sleeps and
     the others go on; typed in a cell, the clock runs for that long."""
     ticks = wait_ticks(tenths)
@@ -77,13 +78,13 @@ def wait(runtime: Any, tenths: Value) -> None:
 
 
 @primitive("cancel", arity=(1, 1, 1), outputs=False, needs_runtime=True)
-def cancel(runtime: Any, body: Value) -> None:
+def cancel(runtime: Runtime, body: Value) -> None:
     """cancel [instructions]: stop the processes running these instructions (for when, give
     its condition)."""
     _world(runtime, "cancel").scheduler.cancel(_list("cancel", body))
 
 
 @primitive("stopall", arity=(0, 0, 0), outputs=False, needs_runtime=True)
-def stopall(runtime: Any) -> None:
+def stopall(runtime: Runtime) -> None:
     """stopall: stop every process on the page."""
     _world(runtime, "stopall").scheduler.stop_all()

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from ...errors import LogoError
 from ...language.values import Value, logo_bool
 from ..inputs import doesnt_like
+from ..ports import Runtime
 from . import primitive
 
 
@@ -17,19 +16,19 @@ def _name(primitive_name: str, value: Value) -> str:
 
 
 @primitive("make", arity=(2, 2, 2), outputs=False, needs_runtime=True)
-def make(runtime: Any, name: Value, value: Value) -> None:
+def make(runtime: Runtime, name: Value, value: Value) -> None:
     """make "name value: give the variable a value (a new variable is global)."""
     runtime.variables[_name("make", name)] = value
 
 
 @primitive("thing", arity=(1, 1, 1), needs_runtime=True)
-def thing(runtime: Any, name: Value) -> Value:
+def thing(runtime: Runtime, name: Value) -> Value:
     """thing "name: the value of the variable; :name is short for it."""
     return runtime.variables[_name("thing", name)]
 
 
 @primitive("local", arity=(1, 1, -1), outputs=False, needs_runtime=True)
-def local(runtime: Any, *names: Value) -> None:
+def local(runtime: Runtime, *names: Value) -> None:
     """local "name, local [a b]: make variables that belong to the running procedure."""
     for value in names:
         for name in value if type(value) is tuple else (value,):
@@ -37,7 +36,7 @@ def local(runtime: Any, *names: Value) -> None:
 
 
 @primitive("let", arity=(1, 1, 1), outputs=False, needs_runtime=True)
-def let(runtime: Any, bindings: Value) -> None:
+def let(runtime: Runtime, bindings: Value) -> None:
     """let [name1 value1 name2 value2 ...]: make local variables one after the other; each
     value is an expression that may use the names before it."""
     if type(bindings) is not tuple:
@@ -46,7 +45,7 @@ def let(runtime: Any, bindings: Value) -> None:
 
 
 @primitive("name?", "namep", arity=(1, 1, 1), needs_runtime=True)
-def name_p(runtime: Any, name: Value) -> str:
+def name_p(runtime: Runtime, name: Value) -> str:
     """name? "name: true if the variable has a value."""
     return logo_bool(_name("name?", name) in runtime.variables)
 

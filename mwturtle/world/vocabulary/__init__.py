@@ -18,6 +18,7 @@ from typing import Any
 from ...language.values import Value
 from ...runtime.inputs import doesnt_like, number
 from ...runtime.primitives import Primitive, load_families, primitive
+from ..ports import WorldRuntime
 from ..turtle import Turtle
 
 WORLD_PRIMITIVES: dict[str, Primitive] = {}
@@ -28,7 +29,7 @@ def world_primitive(*names: str, **options: Any) -> Any:
     return primitive(*names, table=WORLD_PRIMITIVES, needs_runtime=True, **options)
 
 
-def current_turtle(runtime: Any) -> Turtle:
+def current_turtle(runtime: WorldRuntime) -> Turtle:
     return runtime.world.current_turtle()
 
 

@@ -6,16 +6,15 @@ one, gives accelerations (see `dynamics.py`). `ask :who [mass]` reads another tu
 
 from __future__ import annotations
 
-from typing import Any
-
 from ...errors import LogoError
 from ...language.values import FALSE, TRUE, Value, logo_bool, quoted_form
 from ...runtime.inputs import doesnt_like, integer
 from ..dynamics import INTEGRATORS, MAX_SUBSTEPS, Dynamics
+from ..ports import WorldRuntime
 from . import current_turtle, finite_input, number_out, point_input, world_primitive
 
 
-def _dynamics(runtime: Any) -> Dynamics:
+def _dynamics(runtime: WorldRuntime) -> Dynamics:
     """Gives the current page's dynamics, putting one in if it was taken out."""
     page = runtime.world.page
     if page.dynamics is None:
@@ -24,27 +23,27 @@ def _dynamics(runtime: Any) -> Dynamics:
 
 
 @world_primitive("velocity", arity=(0, 0, 0))
-def velocity(runtime: Any) -> tuple:
+def velocity(runtime: WorldRuntime) -> tuple:
     """velocity: [vx vy], how far the turtle goes each tick on its plane."""
     vx, vy = current_turtle(runtime).velocity
     return (number_out(vx), number_out(vy))
 
 
 @world_primitive("setvelocity", arity=(1, 1, 1), outputs=False)
-def setvelocity(runtime: Any, value: Value) -> None:
+def setvelocity(runtime: WorldRuntime, value: Value) -> None:
     """setvelocity [vx vy]: from now on the turtle goes vx, vy each tick (changed by the
     field, if there is one)."""
     current_turtle(runtime).velocity = point_input("setvelocity", value)
 
 
 @world_primitive("mass", arity=(0, 0, 0))
-def mass(runtime: Any) -> float:
+def mass(runtime: WorldRuntime) -> float:
     """mass: the turtle's mass (1 unless set)."""
     return number_out(current_turtle(runtime).mass)
 
 
 @world_primitive("setmass", arity=(1, 1, 1), outputs=False)
-def setmass(runtime: Any, value: Value) -> None:
+def setmass(runtime: WorldRuntime, value: Value) -> None:
     """setmass n: the turtle's mass, a number more than 0."""
     amount = finite_input("setmass", value)
     if amount <= 0:
@@ -55,7 +54,7 @@ def setmass(runtime: Any, value: Value) -> None:
 
 
 @world_primitive("setfixed", arity=(1, 1, 1), outputs=False)
-def setfixed(runtime: Any, value: Value) -> None:
+def setfixed(runtime: WorldRuntime, value: Value) -> None:
     """setfixed "true: the field does not act on the turtle (a pivot, a tractor); it still
     goes on at its velocity. setfixed "false puts it back under the field."""
     word = str(value).lower() if type(value) is not tuple else None
@@ -65,13 +64,13 @@ def setfixed(runtime: Any, value: Value) -> None:
 
 
 @world_primitive("fixed?", "fixedp", arity=(0, 0, 0))
-def fixed_p(runtime: Any) -> str:
+def fixed_p(runtime: WorldRuntime) -> str:
     """fixed?: true if the field does not act on the turtle."""
     return logo_bool(current_turtle(runtime).fixed)
 
 
 @world_primitive("setintegrator", arity=(1, 1, 1), outputs=False)
-def setintegrator(runtime: Any, value: Value) -> None:
+def setintegrator(runtime: WorldRuntime, value: Value) -> None:
     """setintegrator "euler (the paper's, the default), "verlet or "rk4: how the page's
     dynamics step is computed."""
     word = str(value).lower() if type(value) is not tuple else None
@@ -85,13 +84,13 @@ def setintegrator(runtime: Any, value: Value) -> None:
 
 
 @world_primitive("integrator", arity=(0, 0, 0))
-def integrator(runtime: Any) -> str:
+def integrator(runtime: WorldRuntime) -> str:
     """integrator: the page's integrator, euler, verlet or rk4."""
     return _dynamics(runtime).integrator
 
 
 @world_primitive("setsubsteps", arity=(1, 1, 1), outputs=False)
-def setsubsteps(runtime: Any, value: Value) -> None:
+def setsubsteps(runtime: WorldRuntime, value: Value) -> None:
     """setsubsteps n: the dynamics step of each tick is done as n steps of 1/n tick."""
     count = integer("setsubsteps", value)
     if not 1 <= count <= MAX_SUBSTEPS:
@@ -100,6 +99,6 @@ def setsubsteps(runtime: Any, value: Value) -> None:
 
 
 @world_primitive("substeps", arity=(0, 0, 0))
-def substeps(runtime: Any) -> int:
+def substeps(runtime: WorldRuntime) -> int:
     """substeps: how many steps the page's dynamics takes each tick."""
     return _dynamics(runtime).substeps

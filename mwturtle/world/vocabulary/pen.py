@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from ...language.values import FALSE, TRUE, Value, logo_bool
 from ...runtime.inputs import doesnt_like
 from ..colors import color_number
+from ..ports import WorldRuntime
 from ..turtle import PEN_DOWN, PEN_ERASE, PEN_UP
 from . import current_turtle, finite_input, number_out, world_primitive
 
@@ -15,30 +14,30 @@ from . import current_turtle, finite_input, number_out, world_primitive
 LARGEST_SIZE = 1000
 
 
-def set_pen(runtime: Any, state: str) -> None:
+def set_pen(runtime: WorldRuntime, state: str) -> None:
     current_turtle(runtime).pen = state
 
 
 @world_primitive("pendown", "pd", arity=(0, 0, 0), outputs=False)
-def pendown(runtime: Any) -> None:
+def pendown(runtime: WorldRuntime) -> None:
     """pendown (pd): draw when moving."""
     set_pen(runtime, PEN_DOWN)
 
 
 @world_primitive("penup", "pu", arity=(0, 0, 0), outputs=False)
-def penup(runtime: Any) -> None:
+def penup(runtime: WorldRuntime) -> None:
     """penup (pu): move without drawing."""
     set_pen(runtime, PEN_UP)
 
 
 @world_primitive("penerase", "pe", arity=(0, 0, 0), outputs=False)
-def penerase(runtime: Any) -> None:
+def penerase(runtime: WorldRuntime) -> None:
     """penerase (pe): moving rubs out, drawing in the background colour."""
     set_pen(runtime, PEN_ERASE)
 
 
 @world_primitive("pendown?", "pendownp", arity=(0, 0, 0))
-def pendown_p(runtime: Any) -> str:
+def pendown_p(runtime: WorldRuntime) -> str:
     """pendown?: true if the pen is down."""
     return logo_bool(current_turtle(runtime).pen == PEN_DOWN)
 
@@ -53,7 +52,7 @@ def color_input(primitive_name: str, value: Value) -> float:
 
 
 @world_primitive("setcolor", "setc", arity=(1, 1, 1), outputs=False)
-def setcolor(runtime: Any, color: Value) -> None:
+def setcolor(runtime: WorldRuntime, color: Value) -> None:
     """setcolor n (setc): the turtle's and its pen's colour: a number 0-139 or a name such
     as "red (see the colour table)."""
     turtle = current_turtle(runtime)
@@ -62,13 +61,13 @@ def setcolor(runtime: Any, color: Value) -> None:
 
 
 @world_primitive("color", arity=(0, 0, 0))
-def color(runtime: Any) -> float:
+def color(runtime: WorldRuntime) -> float:
     """color: the turtle's colour number."""
     return number_out(current_turtle(runtime).color)
 
 
 @world_primitive("setpensize", arity=(1, 1, 1), outputs=False)
-def setpensize(runtime: Any, size: Value) -> None:
+def setpensize(runtime: WorldRuntime, size: Value) -> None:
     """setpensize n: the pen's width in pixels (1 to 100)."""
     width = finite_input("setpensize", size)
     if not 0 < width <= 100:
@@ -77,33 +76,33 @@ def setpensize(runtime: Any, size: Value) -> None:
 
 
 @world_primitive("pensize", arity=(0, 0, 0))
-def pensize(runtime: Any) -> float:
+def pensize(runtime: WorldRuntime) -> float:
     """pensize: the pen's width."""
     return number_out(current_turtle(runtime).pen_size)
 
 
 @world_primitive("showturtle", "st", arity=(0, 0, 0), outputs=False)
-def showturtle(runtime: Any) -> None:
+def showturtle(runtime: WorldRuntime) -> None:
     """showturtle (st): show the turtle."""
     current_turtle(runtime).visible = True
     runtime.world.page.touch()
 
 
 @world_primitive("hideturtle", "ht", arity=(0, 0, 0), outputs=False)
-def hideturtle(runtime: Any) -> None:
+def hideturtle(runtime: WorldRuntime) -> None:
     """hideturtle (ht): hide the turtle (its pen still draws)."""
     current_turtle(runtime).visible = False
     runtime.world.page.touch()
 
 
 @world_primitive("shown?", "shownp", arity=(0, 0, 0))
-def shown_p(runtime: Any) -> str:
+def shown_p(runtime: WorldRuntime) -> str:
     """shown?: true if the turtle is shown."""
     return TRUE if current_turtle(runtime).visible else FALSE
 
 
 @world_primitive("setsize", arity=(1, 1, 1), outputs=False)
-def setsize(runtime: Any, size: Value) -> None:
+def setsize(runtime: WorldRuntime, size: Value) -> None:
     """setsize n: the turtle's size (1 is the standard size, at most 1000)."""
     value = finite_input("setsize", size)
     if not 0 < value <= LARGEST_SIZE:
@@ -113,6 +112,6 @@ def setsize(runtime: Any, size: Value) -> None:
 
 
 @world_primitive("size", arity=(0, 0, 0))
-def size(runtime: Any) -> float:
+def size(runtime: WorldRuntime) -> float:
     """size: the turtle's size."""
     return number_out(current_turtle(runtime).size)

@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from ...errors import LogoError
 from ...language.values import Value
 from ...runtime.inputs import doesnt_like
 from ...runtime.primitives import Steps
+from ..ports import WorldRuntime
 from . import current_turtle, name_input, world_primitive
 
 
 @world_primitive("newturtle", arity=(1, 1, 1), outputs=False)
-def newturtle(runtime: Any, name: Value) -> None:
+def newturtle(runtime: WorldRuntime, name: Value) -> None:
     """newturtle "name: a new turtle at home, heading north, pen up; it becomes the one
     you talk to."""
     turtle = runtime.world.page.new_turtle(name_input("newturtle", name))
@@ -20,14 +19,14 @@ def newturtle(runtime: Any, name: Value) -> None:
 
 
 @world_primitive("remove", arity=(1, 1, 1), outputs=False)
-def remove(runtime: Any, name: Value) -> None:
+def remove(runtime: WorldRuntime, name: Value) -> None:
     """remove "name: take the turtle off the page."""
     page = runtime.world.page
     page.remove(page.turtle(name_input("remove", name)))
 
 
 @world_primitive("clearturtles", arity=(0, 0, 0), outputs=False)
-def clearturtles(runtime: Any) -> None:
+def clearturtles(runtime: WorldRuntime) -> None:
     """clearturtles: remove every turtle from the page."""
     page = runtime.world.page
     for turtle in list(page.turtles.values()):
@@ -35,25 +34,25 @@ def clearturtles(runtime: Any) -> None:
 
 
 @world_primitive("turtles", arity=(0, 0, 0))
-def turtles(runtime: Any) -> tuple:
+def turtles(runtime: WorldRuntime) -> tuple:
     """turtles: the names of the turtles on the page, oldest first."""
     return tuple(runtime.world.page.turtles)
 
 
 @world_primitive("who", arity=(0, 0, 0))
-def who(runtime: Any) -> str:
+def who(runtime: WorldRuntime) -> str:
     """who: the name of the turtle being talked to."""
     return current_turtle(runtime).name
 
 
 @world_primitive("talkto", "tto", arity=(1, 1, 1), outputs=False)
-def talkto(runtime: Any, name: Value) -> None:
+def talkto(runtime: WorldRuntime, name: Value) -> None:
     """talkto "name (tto; or `name,` before instructions): talk to that turtle from now on."""
     world = runtime.world
     world.set_current_owner(world.page.turtle(name_input("talkto", name)))
 
 
-def _ask_each(runtime: Any, names: Value, instructions: Value) -> Steps:
+def _ask_each(runtime: WorldRuntime, names: Value, instructions: Value) -> Steps:
     if type(instructions) is not tuple:
         raise doesnt_like("ask", instructions)
     world = runtime.world
@@ -72,7 +71,7 @@ def _ask_each(runtime: Any, names: Value, instructions: Value) -> Steps:
 
 
 @world_primitive("ask", arity=(2, 2, 2), outputs=None, runs=(1,))
-def ask(runtime: Any, names: Value, instructions: Value) -> Steps:
+def ask(runtime: WorldRuntime, names: Value, instructions: Value) -> Steps:
     """ask "name [instructions], ask [t1 t2] [instructions]: those turtles run the
     instructions; ask "name [pos] outputs what they output (a list of outputs for a list)."""
     if type(names) is str and type(instructions) is tuple:
@@ -99,7 +98,7 @@ def ask(runtime: Any, names: Value, instructions: Value) -> Steps:
 
 
 @world_primitive("everyone", arity=(1, 1, 1), outputs=False, runs=(0,))
-def everyone(runtime: Any, instructions: Value) -> Steps:
+def everyone(runtime: WorldRuntime, instructions: Value) -> Steps:
     """everyone [instructions]: every turtle on the page runs the instructions in turn."""
     names = tuple(runtime.world.page.turtles)
     for result in (yield from _ask_each(runtime, names, instructions)):
