@@ -17,6 +17,7 @@ traceback's instruction position leads back to the Logo line and column (`locate
 The names generated code expects (``_V`` the variables, ``_RT`` the runtime, helpers
 ``_add`` ... ``_truth``, ``P_<name>`` primitives, ``U_<name>`` user procedures) are declared
 in one table, `runtime/namespace.py`; its test checks every name written here is there.
+What the compiler asks of the runtime, and how it spells names, is `interface.py`.
 """
 
 from __future__ import annotations
@@ -24,9 +25,17 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any
 
 from . import nodes as n
+from .interface import (
+    BOOL_OPERATORS,
+    OPERATORS,
+    Environment,
+    OutputSignal,
+    PrimitiveInfo,
+    StopSignal,
+    python_name,
+)
 from .nesting import (
     CONSTANT_TEXT,
     HOIST_DEPTH,
@@ -38,72 +47,21 @@ from .nesting import (
     writable,
 )
 from .sourcemap import Expr, FunctionBuilder, build
-from .treeify import Arity, treeify
+from .treeify import treeify
 
-# The Python function behind each infix operator; comparisons also have a bool form.
-OPERATORS = {
-    "+": "_add",
-    "-": "_sub",
-    "*": "_mul",
-    "/": "_div",
-    "=": "_eq",
-    "<>": "_ne",
-    "<": "_lt",
-    ">": "_gt",
-    "<=": "_le",
-    ">=": "_ge",
-}
-BOOL_OPERATORS = {op: f"{name}_b" for op, name in OPERATORS.items() if op in "= <> < > <= >="}
-
-
-class OutputSignal(Exception):  # noqa: N818 - a signal, not an error
-    """`output` from a list run at run time; the enclosing procedure returns the value."""
-
-    def __init__(self, value: Any) -> None:
-        self.value = value
-
-
-class StopSignal(Exception):  # noqa: N818
-    """`stop` from a list run at run time."""
-
-
-@dataclass(frozen=True)
-class PrimitiveInfo:
-    """What the compiler needs to know of a primitive: its arity and whether it outputs."""
-
-    name: str
-    arity: Arity
-    outputs: bool | None  # True: always, False: never (a command), None: it depends
-    # The inputs it runs in place as instructions (`repeat`: its second), if any; such a
-    # primitive also has a stepwise version (``S_<name>``) that generator mode yields.
-    runs: tuple[int, ...] | None = None
-
-
-class Environment:
-    """What the compiler asks of the runtime: the procedure table."""
-
-    def arity_of(self, name: str) -> Arity | None:
-        raise NotImplementedError
-
-    def primitive(self, name: str) -> PrimitiveInfo | None:
-        raise NotImplementedError
-
-    def may_wait(self, name: str) -> bool:
-        """Whether a user procedure can reach `wait`: it then has a generator version."""
-        return False
-
-
-def python_name(prefix: str, name: str) -> str:
-    """Gives the identifier of a procedure in the namespace (`v-sum` → ``U_v_2d_sum``).
-
-    One injective mapping: ASCII letters and digits stay, every other character (``_``
-    included, so an unescaped ``_`` never occurs) becomes ``_<hex code point>_``. The result
-    is pure ASCII, so Python's NFKC folding of identifiers cannot merge two names (``ﬁ`` and
-    ``fi``), and every Logo name, even ``²`` or a NUL, gives a valid identifier."""
-    return prefix + "".join(
-        char if char.isascii() and char.isalnum() else f"_{ord(char):x}_" for char in name
-    )
-
+# Code that took these from here still finds them: they are the compiler's interface.
+__all__ = [
+    "BOOL_OPERATORS",
+    "OPERATORS",
+    "Compiler",
+    "Context",
+    "Environment",
+    "OutputSignal",
+    "PrimitiveInfo",
+    "StopSignal",
+    "python_name",
+    "special_form",
+]
 
 # --- the compiler ----------------------------------------------------------------------------
 

@@ -19,15 +19,15 @@ from typing import Any, Generic, TypeVar
 from ..errors import LogoError, hint
 from ..language import forms  # noqa: F401 - registers the inline control forms
 from ..language import nodes as n
-from ..language.compiler import (
-    Compiler,
+from ..language.compiler import Compiler
+from ..language.definitions import Definition, split_definitions
+from ..language.interface import (
     Environment,
     OutputSignal,
     PrimitiveInfo,
     StopSignal,
     python_name,
 )
-from ..language.definitions import Definition, split_definitions
 from ..language.reader import read, tokens_of_value
 from ..language.sourcemap import locate
 from ..language.treeify import Arity

@@ -1,9 +1,10 @@
 """The namespace generated code runs in: every name the compiler writes, declared once.
 
-The compiler (`language/compiler.py`, `forms.py`, `nesting.py`) writes Python text that
-calls these names; `new_namespace` fills an interpreter's namespace from this table, and
-nothing else does. `tests/runtime/test_namespace.py` compiles a corpus of every form and
-checks both ways: every name generated code loads is here, and every name here is loaded.
+The compiler (`language/compiler.py`, `forms.py`, `nesting.py`; `interface.py` spells the
+names) writes Python text that calls these names; `new_namespace` fills an interpreter's
+namespace from this table, and nothing else does. `tests/runtime/test_namespace.py`
+compiles a corpus of every form and checks both ways: every name generated code loads is
+here, and every name here is loaded.
 
 - `HELPERS`: the same objects for every interpreter (the infix operators, `_truth`, the
   signals, the errors generated code raises).
@@ -26,7 +27,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, Protocol
 
 from ..errors import LogoError
-from ..language.compiler import OutputSignal, StopSignal, python_name
+from ..language.interface import OutputSignal, StopSignal, python_name
 from ..language.values import Value, show_form
 from .inputs import repeat_count, truth, wait_ticks
 from .operators import OPERATOR_FUNCTIONS
@@ -97,7 +98,7 @@ HELPERS: Mapping[str, object] = {
     "_OutputSignal": OutputSignal,
     "_StopSignal": StopSignal,
     "_LogoError": LogoError,  # caught by an inline `carefully`
-    **OPERATOR_FUNCTIONS,  # `_add` ... `_ge_b`: compiler.OPERATORS, BOOL_OPERATORS
+    **OPERATOR_FUNCTIONS,  # `_add` ... `_ge_b`: interface.OPERATORS, BOOL_OPERATORS
 }
 RUNTIME, VARIABLES, LIST_SOURCES = "_RT", "_V", "_list_sources"
 # The only builtins generated code sees: `repeat`'s range, infinite constants, `len(_saved)`.

@@ -1,6 +1,6 @@
 """The infix operators of generated code: `+ - * /`, comparisons, unary minus.
 
-The compiler writes `_add(a, b)` for `a + b` (`language/compiler.py`, `OPERATORS`); these
+The compiler writes `_add(a, b)` for `a + b` (`language/interface.py`, `OPERATORS`); these
 are the functions behind those names (`OPERATOR_FUNCTIONS`, part of the namespace of
 `runtime/namespace.py`). Integers stay integers while they fit in 64 bits (as in UCBLogo),
 then become floats. Each helper tries the plain Python operation first and only looks at

@@ -9,7 +9,7 @@ same code runs plainly or in a process that waits (`runtime/trampoline.py`).
 from __future__ import annotations
 
 from ...errors import LogoError
-from ...language.compiler import OutputSignal, StopSignal
+from ...language.interface import OutputSignal, StopSignal
 from ...language.values import Value
 from ..inputs import doesnt_like, repeat_count, truth
 from ..ports import Runtime
