@@ -24,6 +24,8 @@ def annotated_ports(tree: ast.AST) -> Iterator[tuple[str, int, ast.expr]]:
     """Every annotation of a parameter or an attribute named as a port."""
     for node in ast.walk(tree):
         if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+            if node.returns is not None and is_port(node.name.lstrip("_")):
+                yield f"{node.name}()", node.lineno, node.returns  # `def _world(...) -> World`
             arguments = node.args
             for argument in [*arguments.posonlyargs, *arguments.args, *arguments.kwonlyargs]:
                 if argument.annotation is not None and is_port(argument.arg):
@@ -55,8 +57,13 @@ def test_no_port_is_annotated_any() -> None:
 
 
 def test_the_check_sees_an_any() -> None:
-    tree = ast.parse("def f(runtime: Any, x: Any) -> None: ...\nclass C:\n    world: Any | None\n")
-    assert [(name, mentions_any(note)) for name, _, note in annotated_ports(tree)] == [
+    tree = ast.parse(
+        "def f(runtime: Any, x: Any) -> None: ...\n"
+        "def _world(x: Any) -> Any: ...\n"
+        "class C:\n    world: Any | None\n"
+    )
+    assert sorted((name, mentions_any(note)) for name, _, note in annotated_ports(tree)) == [
+        ("_world()", True),
         ("runtime", True),
         ("world", True),
     ]

@@ -12,14 +12,15 @@ from typing import Any
 from ...errors import LogoError
 from ...language.values import Value
 from ..inputs import doesnt_like, wait_ticks
-from ..ports import Runtime
+from ..ports import Runtime, World
 from . import primitive
 
 
-def _world(runtime: Runtime, name: str) -> Any:
-    if runtime.world is None:
+def _world(runtime: Runtime, name: str) -> World:
+    world = runtime.world
+    if world is None:
         raise LogoError("custom", text=f"{name} needs a page: use a Project")
-    return runtime.world
+    return world
 
 
 def _list(name: str, value: Value) -> tuple:
