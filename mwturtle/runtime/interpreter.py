@@ -1,7 +1,8 @@
 """The interpreter: the procedure table, the variables, and running a cell.
 
-It is the compiler's `Environment` (arity and primitive lookups) and fills the namespace the
-generated code runs in. Definitions are registered before a cell's instructions run, so a
+It is the compiler's `Environment` (arity and primitive lookups), the `Runtime` of the
+primitives, the scheduler and the world (`ports.py`), and `_RT` in the namespace generated
+code runs in (`namespace.py`). Definitions are registered before a cell's instructions run, so a
 cell may call a procedure it defines further down. Any definition starts a new generation:
 a fresh namespace, so every cached tree is treeified again with the new arities.
 """
@@ -13,20 +14,20 @@ import random
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 from ..errors import LogoError, hint
 from ..language import forms  # noqa: F401 - registers the inline control forms
 from ..language import nodes as n
-from ..language.compiler import (
-    Compiler,
+from ..language.compiler import Compiler
+from ..language.definitions import Definition, split_definitions
+from ..language.interface import (
     Environment,
     OutputSignal,
     PrimitiveInfo,
     StopSignal,
     python_name,
 )
-from ..language.definitions import Definition, split_definitions
 from ..language.reader import read, tokens_of_value
 from ..language.sourcemap import Frames, locate
 from ..language.treeify import Arity
@@ -34,14 +35,12 @@ from ..language.values import Value, show_form
 from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
 from .interrupts import Interrupts
 from .listcache import ListCache, value_key
+from .namespace import dont_say, new_namespace
+from .ports import Runtime, World
 from .primitives import Primitive, all_primitives
-from .primitives.catching import CAUGHT, TOPLEVEL_TAG, ThrowSignal
-from .primitives.control import repeat_count
-from .primitives.logic import truth
-from .primitives.math import OPERATOR_FUNCTIONS
-from .scheduler import enclosing_frames, wait_ticks
-from .trampoline import run_plainly
-from .variables import UNBOUND, Variables, make_local, restore
+from .scheduler import enclosing_frames
+from .signals import TOPLEVEL_TAG, ThrowSignal
+from .variables import Bindings, Variables, make_local
 
 # Plain Logo recursion runs on Python frames, which since 3.11 take no C stack: 10 000 nested
 # Logo calls must work. Set once, when the interpreter is first imported, never lowered (it
@@ -53,6 +52,7 @@ sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
 NESTED_RUN_LIMIT = 2_000
 # An error in a list built at run time quotes the list, up to this many characters.
 RUNNING_LIST_TEXT = 80
+WorldT = TypeVar("WorldT", bound=World)
 
 @dataclass
 class Procedure:
@@ -66,31 +66,19 @@ class Procedure:
         return Arity(count, count, count)
 
 
-def _dont_say(value: Value) -> None:
-    raise LogoError("dont_say", value=show_form(value))
+class Interpreter(Environment, Generic[WorldT]):
+    """Runs Logo source: keeps procedures and variables between runs.
 
+    `make_world`, when given, makes the interpreter's world (pages, turtles, clock) with the
+    interpreter as its runtime, at construction: `Project` gives `world.World`.
+    """
 
-def _didnt_output(name: str, caller: str) -> None:
-    raise LogoError("didnt_output", name=name, caller=caller)
-
-
-def _no_input(procedure: str, variable: str) -> None:
-    raise LogoError("no_input_value", procedure_name=procedure, variable=variable)
-
-
-def _raise_output(value: Value) -> None:
-    raise OutputSignal(value)
-
-
-def _fault(kind: str, hint: str | None = None, **data: Any) -> None:
-    # Any, as LogoError's own **data: a Fault's words (`name`, `text`) go through as they are.
-    raise LogoError(kind, hint=hint, **data)
-
-
-class Interpreter(Environment):
-    """Runs Logo source: keeps procedures and variables between runs."""
-
-    def __init__(self, seed: int = 0, extra_primitives: dict[str, Primitive] | None = None) -> None:
+    def __init__(
+        self,
+        seed: int = 0,
+        extra_primitives: dict[str, Primitive] | None = None,
+        make_world: Callable[[Runtime], WorldT] | None = None,
+    ) -> None:
         self.primitives: dict[str, Primitive] = {**all_primitives(), **(extra_primitives or {})}
         self.procedures: dict[str, Procedure] = {}
         self.variables = Variables()
@@ -100,16 +88,14 @@ class Interpreter(Environment):
         self.unread_error: LogoError | None = None  # the same until `error` reads it
         # Values hidden by `local`/`let` typed in a cell: never restored, as in UCBLogo a
         # top-level local is in effect a global.
-        self.toplevel_saved: list[tuple[str, Any]] = []
+        self.toplevel_saved: Bindings = []
         # The saved-values lists of the running procedures that use `local`/`let`.
-        self.local_frames: list[list[tuple[str, Any]]] = []
+        self.local_frames: list[Bindings] = []
         # Bindings made by generator-mode code: the running process's own list.
-        self.main_bindings: list[tuple[str, Any]] = []
+        self.main_bindings: Bindings = []
         self.bindings = self.main_bindings
         self.in_process = False
         self.interrupts = Interrupts()
-        # The world (pages, turtles, clock) when there is one: see `world.World`.
-        self.world: Any = None
         self.on_output: Callable[[str], None] | None = None
         self._output: list[str] = []
         self._run_depth = 0
@@ -117,10 +103,12 @@ class Interpreter(Environment):
             name: PrimitiveInfo(entry.name, entry.arity, entry.outputs, entry.runs)
             for name, entry in self.primitives.items()
         }
-        self.namespace = self._new_namespace()
+        self.namespace = new_namespace(self, self.variables, self.primitives)
         self.compiler = Compiler(self, self.namespace)
         self.generation = 0
         self._new_generation()
+        # Last: the world may look at the runtime it is made for (runtime/ports.py).
+        self.world: WorldT | None = None if make_world is None else make_world(self)
 
     # --- Environment ---------------------------------------------------------------------
 
@@ -135,41 +123,6 @@ class Interpreter(Environment):
         return self._primitive_info.get(name)
 
     # --- namespace -----------------------------------------------------------------------
-
-    def _new_namespace(self) -> dict[str, Any]:
-        """Gives the namespace generated code runs in: helpers, operators, primitives."""
-        namespace: dict[str, Any] = {
-            "__builtins__": {"range": range, "float": float, "len": len},
-            "_V": self.variables,
-            "_RT": self,
-            "_UNBOUND": UNBOUND,
-            "_restore": restore,
-            "_local": make_local,
-            "_dont_say": _dont_say,
-            "_didnt_output": _didnt_output,
-            "_no_input": _no_input,
-            "_fault": _fault,
-            "_raise_output": _raise_output,
-            "_truth": truth,
-            "_repeat_count": repeat_count,
-            "_wait_ticks": wait_ticks,
-            "_OutputSignal": OutputSignal,
-            "_StopSignal": StopSignal,
-            "_LogoError": LogoError,
-            "_CAUGHT": CAUGHT,
-            "_list_sources": {},
-            **OPERATOR_FUNCTIONS,
-        }
-        for name, entry in self.primitives.items():
-            function = entry.function
-            if entry.needs_runtime:
-                function = functools.partial(function, self)
-            if entry.runs is not None:
-                # Stepwise: generator mode yields it to the trampoline; plain code drives it.
-                namespace[python_name("S_", name)] = function
-                function = run_plainly(self, function)
-            namespace[python_name("P_", name)] = function
-        return namespace
 
     def _new_generation(self) -> None:
         """Forgets every compiled tree: arities may have changed. The namespace itself stays,
@@ -366,9 +319,9 @@ class Interpreter(Environment):
     def check_result(self, result: Any) -> None:
         """An instruction list run as a command must not leave a value behind."""
         if result is not None:
-            _dont_say(result)
+            dont_say(result)
 
-    def local_target(self) -> list[tuple[str, Any]]:
+    def local_target(self) -> Bindings:
         """Gives where `local` and `let` note the values they hide: the running procedure's
         list, a process's bindings, or the cell's (top-level locals then act as globals)."""
         if self.local_frames:

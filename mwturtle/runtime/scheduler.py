@@ -17,31 +17,21 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Callable, Generator
 from dataclasses import dataclass, field
-from types import FrameType
+from types import FrameType, GeneratorType
 from typing import Any
 
 from ..errors import LogoError
 from ..language.sourcemap import Frames
 from ..language.values import Value
+from .inputs import truth
 from .listcache import value_key
-from .primitives import doesnt_like
-from .primitives.logic import truth
-from .primitives.math import number
+from .ports import Owner, Runtime, World
 from .trampoline import Trampoline
 from .variables import restore, swap_in, swap_out
 
-TICKS_PER_TENTH = 6  # 60 ticks per second of simulated time; `wait 1` is a tenth
 # The latest process errors a page keeps (`forever [launch [fd "x]]` fails every tick): the
 # older are counted, not kept. Each is printed when it happens.
 KEPT_ERRORS = 100
-
-
-def wait_ticks(tenths: Value) -> int:
-    """Gives the ticks `wait n` sleeps: n tenths of a second at 60 ticks a second."""
-    duration = number("wait", tenths)
-    if not 0 <= duration < float("inf"):
-        raise doesnt_like("wait", tenths)
-    return round(duration * TICKS_PER_TENTH)
 
 
 @dataclass(eq=False)
@@ -50,7 +40,7 @@ class Process:
 
     kind: str  # "forever" | "launch" | "every" | "when"
     body: tuple
-    owner: Any
+    owner: Owner  # whom it acts for: the world gave it, the world is handed it back
     step_plain: Callable[[], Any] | None = None
     trampoline: Trampoline | None = None
     condition: tuple | None = None  # a `when` process's condition list
@@ -77,7 +67,7 @@ class ProcessError:
 class Scheduler:
     """The processes of one page, run one round per tick."""
 
-    def __init__(self, runtime: Any) -> None:
+    def __init__(self, runtime: Runtime) -> None:
         self.runtime = runtime
         self.processes: list[Process] = []
         self.errors: deque[ProcessError] = deque(maxlen=KEPT_ERRORS)  # the latest ones
@@ -93,7 +83,7 @@ class Scheduler:
         self,
         kind: str,
         body: tuple,
-        owner: Any,
+        owner: Owner,
         *,
         start_tick: int,
         period: int = 1,
@@ -127,6 +117,7 @@ class Scheduler:
     def _run(self, process: Process, tick: int) -> None:
         runtime = self.runtime
         world = runtime.world
+        assert world is not None  # a scheduler is a page's: there is a world
         held = runtime.interrupts.held
         previous_owner = world.current_owner()
         try:
@@ -213,7 +204,7 @@ class Scheduler:
                 stopped += 1
         return stopped
 
-    def stop_owned_by(self, owner: Any) -> None:
+    def stop_owned_by(self, owner: Owner) -> None:
         """Stops the processes of one turtle (it is being removed)."""
         for process in self.processes:
             if process.owner is owner:
@@ -262,7 +253,7 @@ def _body_loop(
             yield period
 
 
-def _when(runtime: Any, condition: tuple, body: tuple) -> Generator[Any, Any, None]:
+def _when(runtime: Runtime, condition: tuple, body: tuple) -> Generator[Any, Any, None]:
     """A `when` process: each tick test the condition; run the body each time it turns
     from false to true (so a lasting condition fires once, not every tick)."""
     was_true = False
@@ -287,7 +278,7 @@ def _when(runtime: Any, condition: tuple, body: tuple) -> Generator[Any, Any, No
 _PROCESS_BOUNDARIES = (Scheduler._run.__code__, Trampoline.resume.__code__)
 
 
-def enclosing_frames(world: Any, frame: FrameType | None) -> Frames:
+def enclosing_frames(world: World | None, frame: FrameType | None) -> Frames:
     """The frames around `frame` as (code, last instruction), outermost first: in a process,
     its waiting callers (the generators on its trampoline), then the Python stack up to the
     process's start. Locating an error that running code caught reads them (`note_caught`)."""
@@ -295,7 +286,7 @@ def enclosing_frames(world: Any, frame: FrameType | None) -> Frames:
     process = world.scheduler.running if world is not None else None
     if process is not None and process.trampoline is not None:
         for step in process.trampoline.stack:
-            if step.gi_frame is not None:
+            if isinstance(step, GeneratorType) and step.gi_frame is not None:
                 frames.append((step.gi_frame.f_code, step.gi_frame.f_lasti))
     chain: Frames = []
     while frame is not None and frame.f_code not in _PROCESS_BOUNDARIES:

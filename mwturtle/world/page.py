@@ -17,6 +17,7 @@ from typing import Any
 
 from ..errors import LogoError
 from ..language.values import show_form
+from ..runtime.ports import Runtime
 from ..runtime.scheduler import Scheduler
 from .colors import PAGE_COLOR, color_number
 from .dynamics import Dynamics
@@ -48,7 +49,7 @@ class Page:
     def __init__(
         self,
         name: str,
-        runtime: Any,
+        runtime: Runtime,
         make_recording: Callable[[int, int], Any],
         width: int = DEFAULT_WIDTH,
         height: int = DEFAULT_HEIGHT,

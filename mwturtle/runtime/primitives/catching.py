@@ -10,30 +10,13 @@ which one, as UCBLogo's list: number, message, procedure, line.
 
 from __future__ import annotations
 
-from typing import Any
-
 from ...errors import LogoError
 from ...language import nodes as n
 from ...language.values import Value, format_value
-from . import Steps, doesnt_like, primitive
-
-# The tags that mean something of their own: every error, and the end of the running cell.
-ERROR_TAG = "error"
-TOPLEVEL_TAG = "toplevel"
-# What `catch "error` and `carefully` catch: Logo's errors and a number too big. Not Python's
-# RecursionError: handling it at the depth it happened fails again (CPython then gives a
-# SystemError), so Python's stack overflow ends the run; `note_caught` lets an interrupt go on.
-CAUGHT = (LogoError, OverflowError)
-
-
-class ThrowSignal(Exception):  # noqa: N818 - a signal, like OutputSignal, not an error
-    """`throw`: unwinds to the innermost `catch` of its tag; `value` is None if none given."""
-
-    def __init__(self, tag: str, typed: str, value: Value | None) -> None:
-        super().__init__(typed)
-        self.tag = tag  # lower case, as compared
-        self.typed = typed  # as the user wrote it, for "Can't find catch tag for ..."
-        self.value = value
+from ..inputs import doesnt_like
+from ..ports import Runtime
+from ..signals import CAUGHT, ERROR_TAG, ThrowSignal
+from . import Steps, primitive
 
 
 def _tag(name: str, value: Value) -> str:
@@ -43,7 +26,7 @@ def _tag(name: str, value: Value) -> str:
 
 
 @primitive("catch", arity=(2, 2, 2), outputs=None, needs_runtime=True, runs=(1,))
-def catch(runtime: Any, tag: Value, instructions: Value) -> Steps:
+def catch(runtime: Runtime, tag: Value, instructions: Value) -> Steps:
     """catch tag [instructions]: run the instructions; a `throw` of the same tag inside
     them ends them, and catch outputs the thrown value if there is one. With the tag
     "error, any error in them ends them instead (see `error`)."""
@@ -80,7 +63,7 @@ def throw(tag: Value, *value: Value) -> None:
 
 
 @primitive("error", arity=(0, 0, 0), needs_runtime=True)
-def error(runtime: Any) -> tuple:
+def error(runtime: Runtime) -> tuple:
     """error: the last error a `catch "error` caught, as a list: its number (UCBLogo's,
     [] if UCBLogo has none), its message, the procedure it happened in ([] at top level)
     and that procedure's line ([] at top level); [] once it has been read."""
@@ -97,7 +80,7 @@ def error(runtime: Any) -> tuple:
     )
 
 
-def _procedure_line(runtime: Any, caught: LogoError) -> tuple:
+def _procedure_line(runtime: Runtime, caught: LogoError) -> tuple:
     """The words of the procedure's line the error happened on, as UCBLogo keeps it."""
     procedure = runtime.procedures.get(caught.procedure) if caught.procedure else None
     if procedure is None or caught.line is None:
