@@ -12,12 +12,15 @@ before it still run, as in a Logo command centre.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 from ..errors import hint
 from . import nodes as n
 
+# `?1`, `?2`...: the slots of an explicit-slot template (runtime/primitives/templates.py).
+_SLOT_WORD = re.compile(r"\?[1-9][0-9]*")
 PRIORITY = {"=": 1, "<": 1, ">": 1, "<=": 1, ">=": 1, "<>": 1, "+": 2, "-": 2, "*": 3, "/": 3}
 
 
@@ -198,10 +201,14 @@ class _Treeifier:
         if name == "end":
             raise _fault(word, "end_without_to")
         arity = self.arity_of(name)
+        args: list[n.Token] = []
+        if arity is None and _SLOT_WORD.fullmatch(name) and self.arity_of("?") is not None:
+            # A template's `?2` is `(? 2)`, as UCBLogo reads it.
+            args.append(n.Literal(value=int(name[1:]), **_at(word)))
+            name, arity = "?", self.arity_of("?")
         if arity is None:
             hint_text = self._dash_hint(name) or self._variable_hint(name)
             raise _fault(word, "dont_know", hint=hint_text, name=name)
-        args: list[n.Token] = []
         if parenthesised:
             while True:
                 token = self.peek()
@@ -215,7 +222,7 @@ class _Treeifier:
                 kind = "not_enough_inputs" if len(args) < arity.minimum else "too_many_inputs"
                 raise _fault(word, kind, name=name)
         else:
-            for _ in range(arity.default):
+            for _ in range(arity.default - len(args)):
                 args.append(self.expression(0, caller=name))
         return n.Call(name=name, args=tuple(args), **_at(word))
 

@@ -17,7 +17,10 @@ from . import nodes as n
 from .treeify import ArityLookup, treeify
 
 RUNS_A_BUILT_LIST = "<a list built at run time>"
-EVERY_INPUT = -1  # in a primitive's `runs`: every input that is a list runs in place
+# In a primitive's `runs`, besides input numbers:
+EVERY_INPUT = -1  # every input that is a list runs in place (`and`, `cascade`)
+LAST_INPUT = -2  # the last input, however many there are (`foreach`'s template)
+CLAUSES = -3  # every input that is a list of clauses `[key instructions...]` (`case`, `cond`)
 
 
 def calls_in_place(
@@ -43,16 +46,42 @@ def calls_in_place(
             continue
         called.add(tree.name)
         runs = runs_of(tree.name) or ()
+        last = len(tree.args) - 1
         for index, argument in enumerate(tree.args):
-            if index not in runs and EVERY_INPUT not in runs:
+            in_place = index in runs or EVERY_INPUT in runs or (
+                index == last and LAST_INPUT in runs
+            )
+            if CLAUSES in runs and isinstance(argument, n.Literal):
+                pending.extend(_clauses(argument, arity_of, local_names))
+            elif not in_place:
                 pending.append(argument)
             elif isinstance(argument, n.Literal):
                 if argument.list_source is not None:
                     items = list(argument.list_source.items)
                     pending.extend(treeify(items, arity_of, local_names))
+                elif type(argument.value) is str:
+                    called.add(argument.value.lower())  # a procedure's name: `map "f ...`
             elif EVERY_INPUT in runs:
                 pending.append(argument)  # `and :a :b`: most likely values, not lists
             else:
                 pending.append(argument)
                 called.add(RUNS_A_BUILT_LIST)
     return frozenset(called)
+
+
+def _clauses(
+    literal: n.Literal, arity_of: ArityLookup, local_names: frozenset[str]
+) -> list[n.Token]:
+    """The trees a list of clauses runs: each clause's instructions, and its key when that
+    is a list (a `cond` condition; a `case` key list holds values, read as code harmlessly)."""
+    trees: list[n.Token] = []
+    if literal.list_source is None:
+        return trees
+    for clause in literal.list_source.items:
+        if not isinstance(clause, n.ListLiteral) or not clause.items:
+            continue
+        key, *instructions = clause.items
+        if isinstance(key, n.ListLiteral):
+            trees.extend(treeify(list(key.items), arity_of, local_names))
+        trees.extend(treeify(instructions, arity_of, local_names))
+    return trees

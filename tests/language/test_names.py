@@ -51,7 +51,7 @@ def test_names_python_would_merge_are_two_procedures(first: str, second: str) ->
     assert project.run(f"{first} {second} {first}") == "one\ntwo\none\n"
 
 
-@pytest.mark.parametrize("name", ["x½", "²", "⑴", "a\x00b", "é", "名前", "a.b", "?"])
+@pytest.mark.parametrize("name", ["x½", "²", "⑴", "a\x00b", "é", "名前", "a.b", "?x"])
 def test_odd_names_define_call_and_recurse(name: str) -> None:
     project = Project()
     project.run(f"to {name} :n\nif :n = 0 [output 0]\noutput 1 + {name} :n - 1\nend")

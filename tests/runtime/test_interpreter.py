@@ -60,7 +60,7 @@ def test_definitions_persist_and_failed_runs_keep_them(project: Project) -> None
 def test_output_and_stop_leave_from_inside_repeat_if_and_run(project: Project) -> None:
     project.run(
         """
-to find :n
+to seek :n
   repeat 10 [if repcount = :n [output repcount * 10]]
   output 0
 end
@@ -74,7 +74,7 @@ to viarun :l
 end
 """
     )
-    assert project.run("print find 4") == "40\n"
+    assert project.run("print seek 4") == "40\n"
     assert project.run("early print []") == "12\n"
     assert project.run("print viarun [output 8]") == "8\n"
 

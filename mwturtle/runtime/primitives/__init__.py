@@ -77,12 +77,15 @@ def all_primitives() -> dict[str, Primitive]:
     """Gives the whole table, every family loaded."""
     # Imported here, not at the top: the family modules import this one for `primitive`.
     from . import (  # noqa: F401, PLC0415
+        choice,
         control,
+        iteration,
         lists,
         logic,
         math,
         output,
         processes,
+        templates,
         variables,
         vectors,
     )

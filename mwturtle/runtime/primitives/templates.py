@@ -1,0 +1,215 @@
+"""Templates: how `map`, `foreach`, `apply`... run the instructions they are given.
+
+A template is one of three things, as in UCBLogo:
+
+- an explicit-slot list, `[? * 2]`: `?` (or `?1`, `?2`...) is the first (second...) value
+  it is given, `#` the number of the item, `?rest` what follows the item in its list;
+- a named-slot list, `[[x y] :x + :y]`: the values are the inputs x and y, dynamically
+  bound while the rest of the list runs in place of the call (as UCBLogo's manual says,
+  `output` and `stop` in it leave the enclosing procedure, as in an explicit-slot one);
+  a procedure's text, `[[x] [output :x + 3]]`, is a procedure of its own for them;
+- the name of a procedure, `"first`: it is called with the values as its inputs.
+
+A template is run as every list is: the primitive yields it (`runs=`), the runtime runs
+its compiled code (runtime/listcache.py), in a process on the process's own stack, so
+`wait` works inside. A procedure's name becomes the one-line list `[(name (? 1) (? 2))]`,
+made once per name and count, so it is compiled and cached as any list (and a call of a
+procedure that waits is seen by the "can wait" analysis). The values a template sees are
+bound as variables under names no program can type (`SLOT`), on the running process's own
+bindings, so a process that waits inside a template takes them with it.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Any
+
+from ...errors import LogoError
+from ...language.compiler import OutputSignal, StopSignal
+from ...language.values import Value, show_form
+from ..variables import UNBOUND, restore
+from . import Steps, doesnt_like, primitive
+from .math import integer
+
+# The running template's (values, number, the sequences gone through): one binding a call.
+SLOT = "\0template"
+# Lists kept by identity → the same butfirst of each (a named-slot body, a case clause).
+_BUTFIRSTS: dict[int, tuple[tuple, tuple]] = {}
+_BUTFIRST_ENTRIES = 4096
+
+
+def same_butfirst(value: tuple) -> tuple:
+    """Gives `butfirst` of a list, the same object each time for the same list, so the
+    code compiled for it is found by identity (runtime/listcache.py)."""
+    entry = _BUTFIRSTS.get(id(value))
+    if entry is not None and entry[0] is value:
+        return entry[1]
+    if len(_BUTFIRSTS) >= _BUTFIRST_ENTRIES:
+        _BUTFIRSTS.clear()
+    rest = value[1:]
+    _BUTFIRSTS[id(value)] = (value, rest)
+    return rest
+
+
+@lru_cache(maxsize=1024)
+def _slot_names(names: tuple) -> tuple[str, ...]:
+    return tuple(str(name).lower() for name in names)
+
+
+def bind(runtime: Any, name: str, value: Value) -> tuple[list, int]:
+    """Binds a variable until `unbind`, on the running process's own bindings (so a process
+    that waits meanwhile takes it with it); gives what `unbind` needs."""
+    saved = runtime.bindings
+    mark = len(saved)
+    variables = runtime.variables
+    saved.append((name, variables.get(name, UNBOUND)))
+    variables[name] = value
+    return saved, mark
+
+
+def unbind(runtime: Any, binding: tuple[list, int]) -> None:
+    """Puts back what `bind` hid (and whatever was bound after it)."""
+    restore(runtime.variables, *binding)
+
+
+@lru_cache(maxsize=1024)
+def _call_of(name: str, count: int) -> tuple:
+    """The list that calls procedure `name` with the template's `count` values."""
+    inputs: list[Value] = []
+    for index in range(1, count + 1):
+        inputs.extend(("(", "?", index, ")"))
+    return ("(", name, *inputs, ")")
+
+
+def _named_slot_names(template: tuple) -> tuple[str, ...]:
+    names = template[0]
+    if any(type(name) is tuple or name == "" for name in names):
+        raise doesnt_like("template", template)
+    return _slot_names(names)
+
+
+def _is_procedure_text(template: tuple) -> bool:
+    """`[[x] [output :x + 3]]`: a procedure's text, every item a list (a procedure of its
+    own for `output` and `stop`, as `define` and `text` write it)."""
+    return len(template) > 1 and all(type(line) is tuple for line in template)
+
+
+def run_template(
+    runtime: Any,
+    caller: str,
+    template: Value,
+    values: tuple,
+    *,
+    number: int | None = None,
+    sequences: tuple = (),
+) -> Steps:
+    """Runs a template on `values` (a generator: `result = yield from run_template(...)`);
+    gives what it outputs, None if nothing. `number` is what `#` gives; `sequences` the
+    lists being gone through, whose items after the `number`-th are `?rest`."""
+    binding = bind(runtime, SLOT, (values, number, sequences))
+    try:
+        if type(template) is tuple:
+            if not (template and type(template[0]) is tuple):
+                return (yield template)
+            names = _named_slot_names(template)
+            if len(names) != len(values):
+                few = len(values) < len(names)
+                kind = "not_enough_inputs" if few else "too_many_inputs"
+                raise LogoError(kind, name=show_form(template)[1:-1])
+            for name, value in zip(names, values, strict=True):
+                bind(runtime, name, value)  # put back with the slot, by `unbind`
+            if not _is_procedure_text(template):
+                # Run in place of the call: `output` and `stop` leave the enclosing procedure.
+                return (yield same_butfirst(template))
+            try:
+                for line in template[1:]:
+                    runtime.check_result((yield line))
+            except OutputSignal as signal:
+                return signal.value
+            except StopSignal:
+                return None
+            return None
+        if type(template) is str and template:
+            call = _call_of(template.lower(), len(values))
+            try:
+                return (yield call)
+            except LogoError as error:
+                # The error is the template's, not that of a list the user never wrote.
+                if getattr(error, "running_list", None) is call:
+                    del error.running_list  # type: ignore[attr-defined]
+                raise
+        raise doesnt_like(caller, template)
+    finally:
+        unbind(runtime, binding)
+
+
+def _slot(runtime: Any, name: str) -> tuple:
+    slot = runtime.variables.get(SLOT)
+    if slot is None:
+        raise LogoError("custom", text=f"{name} is only for a template (map, foreach, apply...)")
+    return slot
+
+
+@primitive("?", arity=(0, 0, 1), needs_runtime=True)
+def slot_value(runtime: Any, index: Value = 1) -> Value:
+    """?, ?1, ?2, (? n): in an explicit-slot template, the first (second, n-th) value it is
+    given."""
+    values = _slot(runtime, "?")[0]
+    position = integer("?", index)
+    if not 1 <= position <= len(values):
+        raise doesnt_like("?", index)
+    return values[position - 1]
+
+
+@primitive("?rest", arity=(0, 0, 1), needs_runtime=True)
+def slot_rest(runtime: Any, which: Value = 1) -> Value:
+    """?rest, (?rest n): in a template of map, foreach, filter..., what follows the item in
+    the (n-th) list."""
+    _values, number, sequences = _slot(runtime, "?rest")
+    position = integer("?rest", which)
+    if number is None or not 1 <= position <= len(sequences):
+        raise doesnt_like("?rest", which)
+    return sequences[position - 1][number:]
+
+
+@primitive("#", arity=(0, 0, 0), needs_runtime=True)
+def slot_number(runtime: Any) -> int:
+    """#: in a template, the number of the item (1 for the first); outside, repcount."""
+    slot = runtime.variables.get(SLOT)
+    if slot is None or slot[1] is None:
+        return runtime.repcount
+    return slot[1]
+
+
+@primitive("?in", arity=(0, 0, 0), needs_runtime=True)
+def slot_in(runtime: Any) -> Value:
+    """?in: in a transfer template, the item being moved."""
+    values = _slot(runtime, "?in")[0]
+    if len(values) != 2 or type(values[1]) is not tuple or not values[1]:
+        raise LogoError("custom", text="?in is only for a transfer template")
+    return values[1][0]
+
+
+@primitive("?out", arity=(0, 0, 0), needs_runtime=True)
+def slot_out(runtime: Any) -> Value:
+    """?out: in a transfer template, what has been moved so far."""
+    values = _slot(runtime, "?out")[0]
+    if len(values) != 2:
+        raise LogoError("custom", text="?out is only for a transfer template")
+    return values[0]
+
+
+@primitive("apply", arity=(2, 2, 2), outputs=None, needs_runtime=True, runs=(0,))
+def apply(runtime: Any, template: Value, inputs: Value) -> Steps:
+    """apply template [inputs]: run the template (a procedure's name, or a template list)
+    with the items of the list as its inputs; outputs what it outputs."""
+    if type(inputs) is not tuple:
+        raise doesnt_like("apply", inputs)
+    return (yield from run_template(runtime, "apply", template, inputs))
+
+
+@primitive("invoke", arity=(1, 2, -1), outputs=None, needs_runtime=True, runs=(0,))
+def invoke(runtime: Any, template: Value, *inputs: Value) -> Steps:
+    """invoke template input, (invoke template input1 input2 ...): run the template with
+    these inputs; outputs what it outputs."""
+    return (yield from run_template(runtime, "invoke", template, inputs))
