@@ -96,6 +96,8 @@ class Interpreter(Environment):
         self.random = random.Random(seed)
         self.repcount = -1
         self.last_error: LogoError | None = None
+        # Property lists (pprop, gprop): name → property → (the name as given, its value).
+        self.property_lists: dict[str, dict[str, tuple[Value, Value]]] = {}
         # Values hidden by `local`/`let` typed in a cell: never restored, as in UCBLogo a
         # top-level local is in effect a global.
         self.toplevel_saved: list[tuple[str, Any]] = []

@@ -83,11 +83,14 @@ def all_primitives() -> dict[str, Primitive]:
         lists,
         logic,
         math,
+        numbers,
         output,
         processes,
+        properties,
         templates,
         variables,
         vectors,
+        words,
     )
 
     return PRIMITIVES
