@@ -1,4 +1,4 @@
-"""Speed of mwturtle against UCBLogo and against plain Python, on three small programs.
+"""Speed of mwturtle against UCBLogo and against plain Python, on four small programs.
 
 Run from the repository root:  python bench/run_bench.py  [--repeats N] [--strict]
 
@@ -110,6 +110,20 @@ def python_qsort() -> str:
     return "[" + " ".join(str(x) for x in qsort(DATA)) + "]\n"
 
 
+LOOPS_COUNT = 20000
+
+
+def python_loops() -> str:
+    s = 0
+    for i in range(1, LOOPS_COUNT + 1):
+        s = s + i
+    for item in DATA:
+        s = s + item
+    doubled = [item * 2 for item in DATA]
+    evens = [item for item in DATA if item % 2 == 0]
+    return f"{s + sum(doubled)} {len(evens)}\n"
+
+
 @dataclass(frozen=True)
 class Program:
     name: str
@@ -134,6 +148,14 @@ PROGRAMS = [
         'make "data [' + " ".join(str(x) for x in DATA) + "]",
         "show qsort :data",
         python_qsort,
+    ),
+    Program(
+        f"for {LOOPS_COUNT} + foreach/map/filter {QSORT_SIZE} (templates)",
+        "",
+        'make "data [' + " ".join(str(x) for x in DATA) + "]",
+        f'make "s 0 for [i 1 {LOOPS_COUNT}] [make "s :s + :i] foreach :data [make "s :s + ?] '
+        'print (list :s + apply "sum map [? * 2] :data count filter [0 = remainder ? 2] :data)',
+        python_loops,
     ),
 ]
 
