@@ -88,6 +88,8 @@ def for_(runtime: Any, control: Value, instructions: Value) -> Steps:
     end = number("for", (yield from evaluate("for", control[2])))
     if len(control) == 4:
         step = number("for", (yield from evaluate("for", control[3])))
+        if step == 0:
+            raise doesnt_like("for", control[3])  # UCBLogo loops for ever
     else:
         step = 1 if start <= end else -1
     binding = bind(runtime, name, start)

@@ -11,11 +11,15 @@ import math
 import operator
 from collections.abc import Callable
 
+from ...errors import LogoError
 from ...language.values import Value, logo_bool
 from . import doesnt_like, primitive
 from .math import integer, number
 
 _WORD_BITS = 32
+# The longest sequence iseq and rseq make, the widest word form writes: past these a typo
+# (`iseq 1 1e10`) would take the machine's memory before it could be stopped.
+LONGEST = 10_000_000
 _MASK = (1 << _WORD_BITS) - 1
 
 
@@ -100,7 +104,10 @@ def form(a: Value, width: Value, precision: Value) -> str:
     places = integer("form", precision)
     if places < 0:
         raise doesnt_like("form", precision)
-    return f"{value:>{max(0, integer('form', width))}.{places}f}"
+    columns = integer("form", width)
+    if places > LONGEST or columns > LONGEST:
+        raise _too_long("form", max(places, columns), "characters")
+    return f"{value:>{max(0, columns)}.{places}f}"
 
 
 @primitive("log", arity=(1, 1, 1))
@@ -135,6 +142,10 @@ def radarctan(a: Value, b: Value | None = None) -> float:
     return math.atan2(number("radarctan", b), number("radarctan", a))
 
 
+def _too_long(name: str, size: int, what: str = "items") -> LogoError:
+    return LogoError("custom", text=f"{name} would make {size} {what}: at most {LONGEST}")
+
+
 # --- sequences -------------------------------------------------------------------------------
 
 
@@ -143,6 +154,8 @@ def iseq(a: Value, b: Value) -> tuple:
     """iseq from to: the whole numbers from from to to, counting down if to is smaller."""
     start, end = integer("iseq", a), integer("iseq", b)
     step = 1 if end >= start else -1
+    if abs(end - start) >= LONGEST:
+        raise _too_long("iseq", abs(end - start) + 1)
     return tuple(range(start, end + step, step))
 
 
@@ -152,6 +165,8 @@ def rseq(a: Value, b: Value, count: Value) -> tuple:
     start, end, many = number("rseq", a), number("rseq", b), integer("rseq", count)
     if many < 1:
         raise doesnt_like("rseq", count)
+    if many > LONGEST:
+        raise _too_long("rseq", many)
     if many == 1:
         return (start,)
     return tuple(start + (end - start) * index / (many - 1) for index in range(many))
