@@ -5,7 +5,8 @@ Two families of cases, all run through UCBLogo in ONE process (a module-scoped f
 * ``gen-NNN``: expressions from a seeded random generator (the same every run) mixing prefix
   calls, variadic calls in parentheses, infix operators with their precedences, unary minus in
   its spacings, and word/list primitives, each printed with ``print``/``show``/``type``;
-* ``prog-NAME``: the hand-written programs in ``differential_programs/NAME.lg``.
+* ``prog-NAME``: the hand-written programs in ``differential_programs/NAME.lg``;
+* ``tpl-NNN``: seeded programs of iteration and templates (``template_cases.py``).
 
 A case passes when mwturtle prints exactly what UCBLogo prints, or, when UCBLogo stops with an
 error, when mwturtle raises `LogoError` with the same message (runs of spaces squeezed, since
@@ -48,6 +49,9 @@ from ucblogo_oracle import (  # the oracle lives in tests/, beside this package
     UcblogoMissingError,
     run_ucblogo_results,
 )
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from template_cases import template_cases  # the `tpl-` cases, beside this file
 
 PROGRAMS_DIR = Path(__file__).with_name("differential_programs")
 SEED = 20_240_611
@@ -756,7 +760,11 @@ _GENERATED_WITH_MODEL = generated_cases_with_model()
 GENERATED = {f"gen-{i:03d}": text for i, (text, _) in enumerate(_GENERATED_WITH_MODEL)}
 MODEL_OUTPUT = {f"gen-{i:03d}": model for i, (_, model) in enumerate(_GENERATED_WITH_MODEL)}
 PROGRAMS = {f"prog-{name}": text for name, text in hand_written_cases().items()}
-ALL_CASES = {**GENERATED, **PROGRAMS}
+TEMPLATE_COUNT = 300
+TEMPLATES = {
+    f"tpl-{i:03d}": text for i, text in enumerate(template_cases(TEMPLATE_COUNT, SEED))
+}
+ALL_CASES = {**GENERATED, **PROGRAMS, **TEMPLATES}
 
 
 # ============================================================================================
@@ -897,6 +905,11 @@ def test_program(case_id: str, ucblogo_results, mwturtle_api) -> None:
     compare(case_id, ucblogo_results[case_id], run_mwturtle(mwturtle_api, ALL_CASES[case_id]))
 
 
+@pytest.mark.parametrize("case_id", list(TEMPLATES))
+def test_template_program(case_id: str, ucblogo_results, mwturtle_api) -> None:
+    compare(case_id, ucblogo_results[case_id], run_mwturtle(mwturtle_api, ALL_CASES[case_id]))
+
+
 def test_generator_model_agrees_with_ucblogo(ucblogo_results) -> None:
     """A check on the tests, not on mwturtle: the generator's value model must predict
     UCBLogo's output, or the generator is writing text UCBLogo parses differently than the
@@ -914,5 +927,6 @@ def test_generator_model_agrees_with_ucblogo(ucblogo_results) -> None:
 
 def test_generator_is_deterministic_and_large() -> None:
     assert generated_cases() == generated_cases()
+    assert template_cases(TEMPLATE_COUNT, SEED) == list(TEMPLATES.values())
     assert len(GENERATED) >= 300
     assert len(PROGRAMS) >= 30

@@ -268,8 +268,9 @@ def crossmap(runtime: Any, template: Value, *lists: Value) -> Steps:
         lists = lists[0]
     sequences = [sequence("crossmap", value) for value in lists]
     results = []
-    for number_, values in enumerate(itertools.product(*sequences), 1):
-        result = yield from run_template(runtime, "crossmap", template, values, number=number_)
+    for values in itertools.product(*sequences):
+        # no `#` here, as in UCBLogo's crossmap: # is then repcount
+        result = yield from run_template(runtime, "crossmap", template, values)
         results.append(_output("crossmap", template, result))
     return tuple(results)
 
