@@ -19,7 +19,7 @@ from ...language.waiting import EVERY_INPUT, LAST_INPUT
 from . import Steps, doesnt_like, primitive
 from .logic import truth
 from .math import integer, number, op_add
-from .templates import bind, run_template, unbind
+from .templates import TemplateLoop, bind, run_template, unbind
 
 _FIRST_VALUE = ("?1",)  # cascade's final template when none is given
 
@@ -166,24 +166,42 @@ def foreach(runtime: Any, *inputs: Value) -> Steps:
     each item (? the item, # its number), or the items of the lists side by side (?1, ?2)."""
     *lists, template = inputs
     sequences, length = _lockstep("foreach", tuple(lists))
-    for index in range(length):
-        values = tuple(items[index] for items in sequences)
-        result = yield from run_template(
-            runtime, "foreach", template, values, number=index + 1, sequences=sequences
-        )
-        runtime.check_result(result)
+    loop = TemplateLoop(runtime, "foreach", template, len(sequences))
+    body, check_result = loop.body, runtime.check_result
+    try:
+        for index, values in enumerate(_side_by_side(sequences, length), 1):
+            loop.fill(values, index, sequences)
+            check_result((yield body) if body is not None else (yield from loop.run_text()))
+    except BaseException as failure:
+        loop.own(failure)
+        raise
+    finally:
+        loop.close()
+
+
+def _side_by_side(sequences: tuple, length: int) -> Any:
+    """The values of each step: the items at one place of every list."""
+    if len(sequences) == 1:
+        return ((item,) for item in sequences[0])
+    return zip(*sequences)  # noqa: B905 - the lengths are checked by _lockstep
 
 
 def _mapped(runtime: Any, name: str, template: Value, lists: tuple) -> Steps:
     """The outputs of a template on the items of the lists, in order (for map, map.se)."""
     sequences, length = _lockstep(name, lists)
     results = []
-    for index in range(length):
-        values = tuple(items[index] for items in sequences)
-        result = yield from run_template(
-            runtime, name, template, values, number=index + 1, sequences=sequences
-        )
-        results.append(_output(name, template, result))
+    loop = TemplateLoop(runtime, name, template, len(sequences))
+    body = loop.body
+    try:
+        for index, values in enumerate(_side_by_side(sequences, length), 1):
+            loop.fill(values, index, sequences)
+            result = (yield body) if body is not None else (yield from loop.run_text())
+            results.append(result if result is not None else _output(name, template, result))
+    except BaseException as failure:
+        loop.own(failure)
+        raise
+    finally:
+        loop.close()
     return results, sequences[0]
 
 
@@ -214,34 +232,43 @@ def map_se(runtime: Any, template: Value, *lists: Value) -> Steps:
     return tuple(joined)
 
 
+def _passing(runtime: Any, name: str, template: Value, items: Any, first_only: bool) -> Steps:
+    """The items for which the template outputs true (for filter; for find, the first)."""
+    passing = []
+    sequences = (items,)
+    loop = TemplateLoop(runtime, name, template, 1)
+    body = loop.body
+    try:
+        for index, item in enumerate(items, 1):
+            loop.fill((item,), index, sequences)
+            result = (yield body) if body is not None else (yield from loop.run_text())
+            if truth(_output(name, template, result), name):
+                passing.append(item)
+                if first_only:
+                    break
+    except BaseException as failure:
+        loop.own(failure)
+        raise
+    finally:
+        loop.close()
+    return passing
+
+
 @primitive("filter", arity=(2, 2, 2), needs_runtime=True, runs=(0,))
 def filter_(runtime: Any, template: Value, data: Value) -> Steps:
     """filter [template] list: the items for which the template outputs true (for a word,
     the word of those characters)."""
     items = sequence("filter", data)
-    kept = []
-    for index, item in enumerate(items):
-        result = yield from run_template(
-            runtime, "filter", template, (item,), number=index + 1, sequences=(items,)
-        )
-        if truth(_output("filter", template, result), "filter"):
-            kept.append(item)
-    if type(items) is tuple:
-        return tuple(kept)
-    return "".join(kept)
+    kept = yield from _passing(runtime, "filter", template, items, first_only=False)
+    return tuple(kept) if type(items) is tuple else "".join(kept)
 
 
 @primitive("find", arity=(2, 2, 2), needs_runtime=True, runs=(0,))
 def find(runtime: Any, template: Value, data: Value) -> Steps:
     """find [template] list: the first item for which the template outputs true, or []."""
     items = sequence("find", data)
-    for index, item in enumerate(items):
-        result = yield from run_template(
-            runtime, "find", template, (item,), number=index + 1, sequences=(items,)
-        )
-        if truth(_output("find", template, result), "find"):
-            return item
-    return ()
+    found = yield from _passing(runtime, "find", template, items, first_only=True)
+    return found[0] if found else ()
 
 
 @primitive("reduce", arity=(2, 2, 2), needs_runtime=True, runs=(0,))

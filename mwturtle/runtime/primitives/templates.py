@@ -94,6 +94,78 @@ def _is_procedure_text(template: tuple) -> bool:
     return len(template) > 1 and all(type(line) is tuple for line in template)
 
 
+class TemplateLoop:
+    """A template made ready to run on one set of values after another (map, foreach...).
+
+    The slot, and a named-slot template's inputs, are bound once for the whole loop (and
+    put back by `close`); `fill` only sets their values. Each time, the primitive yields
+    `body`, the list to run, or when `body` is None (a procedure's text) runs
+    `yield from loop.run_text()`. A failure of the loop goes through `own` on its way out.
+    """
+
+    def __init__(self, runtime: Any, caller: str, template: Value, width: int) -> None:
+        self.runtime = runtime
+        self.variables = runtime.variables
+        self.template = template
+        self.names: tuple[str, ...] = ()
+        self.call: tuple | None = None
+        self.binding = bind(runtime, SLOT, ((), None, ()))
+        try:
+            self.body = self._prepare(caller, template, width)
+        except BaseException:
+            self.close()
+            raise
+
+    def _prepare(self, caller: str, template: Value, width: int) -> tuple | None:
+        if type(template) is str and template:
+            self.call = _call_of(template.lower(), width)
+            return self.call
+        if type(template) is not tuple:
+            raise doesnt_like(caller, template)
+        if not (template and type(template[0]) is tuple):
+            return template
+        names = _named_slot_names(template)
+        if len(names) != width:
+            kind = "not_enough_inputs" if width < len(names) else "too_many_inputs"
+            raise LogoError(kind, name=show_form(template)[1:-1])
+        for name in names:
+            bind(self.runtime, name, ())  # put back with the slot, by `close`
+        self.names = names
+        # A named-slot body runs in place of the call (`output` and `stop` in it leave the
+        # enclosing procedure, as UCBLogo's manual says); a procedure's text is its own.
+        return None if _is_procedure_text(template) else same_butfirst(template)
+
+    def fill(self, values: tuple, number: int | None = None, sequences: tuple = ()) -> None:
+        """Gives the slots their values for the next run: `number` is what `#` gives;
+        `sequences` the lists gone through, whose items after the `number`-th are `?rest`."""
+        variables = self.variables
+        variables[SLOT] = (values, number, sequences)
+        for name, value in zip(self.names, values):  # noqa: B905 - checked in _prepare
+            variables[name] = value
+
+    def run_text(self) -> Steps:
+        """Runs a procedure's text, `[[x] [line] [line]]`, as a procedure of its own."""
+        assert type(self.template) is tuple
+        try:
+            for line in self.template[1:]:
+                self.runtime.check_result((yield line))
+        except OutputSignal as signal:
+            return signal.value
+        except StopSignal:
+            return None
+        return None
+
+    def own(self, error: BaseException) -> None:
+        """A failure inside the call made for a procedure's name is the template's, not
+        that of a list the user never wrote."""
+        if self.call is not None and getattr(error, "running_list", None) is self.call:
+            del error.running_list  # type: ignore[attr-defined]
+
+    def close(self) -> None:
+        """Puts back what the loop's bindings hid."""
+        unbind(self.runtime, self.binding)
+
+
 def run_template(
     runtime: Any,
     caller: str,
@@ -103,44 +175,19 @@ def run_template(
     number: int | None = None,
     sequences: tuple = (),
 ) -> Steps:
-    """Runs a template on `values` (a generator: `result = yield from run_template(...)`);
-    gives what it outputs, None if nothing. `number` is what `#` gives; `sequences` the
-    lists being gone through, whose items after the `number`-th are `?rest`."""
-    binding = bind(runtime, SLOT, (values, number, sequences))
+    """Runs a template once, on `values` (a generator: `yield from run_template(...)`);
+    gives what it outputs, None if nothing (see `TemplateLoop.fill` for the others)."""
+    loop = TemplateLoop(runtime, caller, template, len(values))
     try:
-        if type(template) is tuple:
-            if not (template and type(template[0]) is tuple):
-                return (yield template)
-            names = _named_slot_names(template)
-            if len(names) != len(values):
-                few = len(values) < len(names)
-                kind = "not_enough_inputs" if few else "too_many_inputs"
-                raise LogoError(kind, name=show_form(template)[1:-1])
-            for name, value in zip(names, values, strict=True):
-                bind(runtime, name, value)  # put back with the slot, by `unbind`
-            if not _is_procedure_text(template):
-                # Run in place of the call: `output` and `stop` leave the enclosing procedure.
-                return (yield same_butfirst(template))
-            try:
-                for line in template[1:]:
-                    runtime.check_result((yield line))
-            except OutputSignal as signal:
-                return signal.value
-            except StopSignal:
-                return None
-            return None
-        if type(template) is str and template:
-            call = _call_of(template.lower(), len(values))
-            try:
-                return (yield call)
-            except LogoError as error:
-                # The error is the template's, not that of a list the user never wrote.
-                if getattr(error, "running_list", None) is call:
-                    del error.running_list  # type: ignore[attr-defined]
-                raise
-        raise doesnt_like(caller, template)
+        loop.fill(values, number, sequences)
+        if loop.body is None:
+            return (yield from loop.run_text())
+        return (yield loop.body)
+    except BaseException as failure:
+        loop.own(failure)
+        raise
     finally:
-        unbind(runtime, binding)
+        loop.close()
 
 
 def _slot(runtime: Any, name: str) -> tuple:
@@ -155,6 +202,8 @@ def slot_value(runtime: Any, index: Value = 1) -> Value:
     """?, ?1, ?2, (? n): in an explicit-slot template, the first (second, n-th) value it is
     given."""
     values = _slot(runtime, "?")[0]
+    if index.__class__ is int and 0 < index <= len(values):  # type: ignore[operator]
+        return values[index - 1]  # type: ignore[operator]
     position = integer("?", index)
     if not 1 <= position <= len(values):
         raise doesnt_like("?", index)
