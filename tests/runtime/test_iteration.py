@@ -11,6 +11,8 @@ import pytest
 
 from mwturtle import Project
 from mwturtle.errors import LogoError
+from mwturtle.language.nodes import ListLiteral
+from mwturtle.language.reader import read
 from mwturtle.runtime.primitives.templates import SLOT
 
 
@@ -57,6 +59,43 @@ def test_a_procedure_named_as_a_template_may_wait() -> None:
     program = "to step :d\nfd :d\nwait 1\nend\nlaunch [foreach [1 2 3] \"step]"
     assert ycor_after(program, 7) == "3\n"
     assert ycor_after(program, 100) == "6\n"
+
+
+@pytest.mark.parametrize(
+    "program",
+    [
+        'make "t [fd ? wait 1] launch [foreach [1 2 3] :t]',
+        'make "body [fd :i wait 1] launch [for [i 1 3] :body]',
+        'make "clauses [[[1] fd 1 wait 1 fd 1]] launch [case 1 :clauses]',
+        'to step :d\nfd :d\nwait 1\nend\nmake "t "step launch [foreach [1 2 3] :t]',
+    ],
+)
+def test_wait_in_a_template_built_at_run_time(program: str) -> None:
+    # The list is only known when it runs: the process is compiled as one that can wait.
+    assert ycor_after(program, 3) == "1\n"
+
+
+def _list(text: str) -> tuple:
+    """The list value of `[text]`, with its tokens as written (as a literal has them)."""
+    (literal,) = [token for token in read(f"[{text}]") if isinstance(token, ListLiteral)]
+    return literal.value
+
+
+def test_the_can_wait_analysis_sees_into_templates_clauses_and_names() -> None:
+    interpreter = Project().interpreter
+    interpreter.run("to step :x\nwait 1\nend")
+    for text in (
+        "foreach [1 2] [wait 1]",
+        "(foreach [1 2] [3 4] [wait 1])",
+        'foreach [1 2] "step',
+        "case 1 [[[1] wait 1]]",
+        "cond [[[wait 1 true] fd 1]]",
+        "cascade 2 [wait 1 ?] 0",
+        "for [i 1 2] :body",
+    ):
+        assert interpreter.list_may_wait(_list(text)), text
+    for text in ("foreach [1 2] [fd 1]", "case 1 [[[1] fd 1]]", 'map "first [[1]]'):
+        assert not interpreter.list_may_wait(_list(text)), text
 
 
 def test_two_waiting_processes_keep_their_own_slots() -> None:
