@@ -167,16 +167,8 @@ def foreach(runtime: Any, *inputs: Value) -> Steps:
     *lists, template = inputs
     sequences, length = _lockstep("foreach", tuple(lists))
     loop = TemplateLoop(runtime, "foreach", template, len(sequences))
-    body, check_result = loop.body, runtime.check_result
-    try:
-        for index, values in enumerate(_side_by_side(sequences, length), 1):
-            loop.fill(values, index, sequences)
-            check_result((yield body) if body is not None else (yield from loop.run_text()))
-    except BaseException as failure:
-        loop.own(failure)
-        raise
-    finally:
-        loop.close()
+    steps = enumerate(_side_by_side(sequences, length), 1)
+    yield from loop.run_each(steps, sequences, runtime.check_result)
 
 
 def _side_by_side(sequences: tuple, length: int) -> Any:
@@ -189,19 +181,13 @@ def _side_by_side(sequences: tuple, length: int) -> Any:
 def _mapped(runtime: Any, name: str, template: Value, lists: tuple) -> Steps:
     """The outputs of a template on the items of the lists, in order (for map, map.se)."""
     sequences, length = _lockstep(name, lists)
-    results = []
+    results: list[Value] = []
+
+    def take(result: Value | None) -> None:
+        results.append(result if result is not None else _output(name, template, result))
+
     loop = TemplateLoop(runtime, name, template, len(sequences))
-    body = loop.body
-    try:
-        for index, values in enumerate(_side_by_side(sequences, length), 1):
-            loop.fill(values, index, sequences)
-            result = (yield body) if body is not None else (yield from loop.run_text())
-            results.append(result if result is not None else _output(name, template, result))
-    except BaseException as failure:
-        loop.own(failure)
-        raise
-    finally:
-        loop.close()
+    yield from loop.run_each(enumerate(_side_by_side(sequences, length), 1), sequences, take)
     return results, sequences[0]
 
 
@@ -234,24 +220,16 @@ def map_se(runtime: Any, template: Value, *lists: Value) -> Steps:
 
 def _passing(runtime: Any, name: str, template: Value, items: Any, first_only: bool) -> Steps:
     """The items for which the template outputs true (for filter; for find, the first)."""
-    passing = []
-    sequences = (items,)
+    verdicts: list[bool] = []
+
+    def take(result: Value | None) -> bool:
+        verdicts.append(truth(_output(name, template, result), name))
+        return first_only and verdicts[-1]
+
+    steps = ((number, (item,)) for number, item in enumerate(items, 1))
     loop = TemplateLoop(runtime, name, template, 1)
-    body = loop.body
-    try:
-        for index, item in enumerate(items, 1):
-            loop.fill((item,), index, sequences)
-            result = (yield body) if body is not None else (yield from loop.run_text())
-            if truth(_output(name, template, result), name):
-                passing.append(item)
-                if first_only:
-                    break
-    except BaseException as failure:
-        loop.own(failure)
-        raise
-    finally:
-        loop.close()
-    return passing
+    yield from loop.run_each(steps, (items,), take)
+    return [item for item, keep in zip(items, verdicts) if keep]  # noqa: B905 - fewer at a find
 
 
 @primitive("filter", arity=(2, 2, 2), needs_runtime=True, runs=(0,))

@@ -21,6 +21,7 @@ bindings, so a process that waits inside a template takes them with it.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
 from functools import lru_cache
 from typing import Any
 
@@ -81,10 +82,10 @@ def _call_of(name: str, count: int) -> tuple:
     return ("(", name, *inputs, ")")
 
 
-def _named_slot_names(template: tuple) -> tuple[str, ...]:
+def _named_slot_names(caller: str, template: tuple) -> tuple[str, ...]:
     names = template[0]
     if any(type(name) is tuple or name == "" for name in names):
-        raise doesnt_like("template", template)
+        raise doesnt_like(caller, template)
     return _slot_names(names)
 
 
@@ -124,7 +125,7 @@ class TemplateLoop:
             raise doesnt_like(caller, template)
         if not (template and type(template[0]) is tuple):
             return template
-        names = _named_slot_names(template)
+        names = _named_slot_names(caller, template)
         if len(names) != width:
             kind = "not_enough_inputs" if width < len(names) else "too_many_inputs"
             raise LogoError(kind, name=show_form(template)[1:-1])
@@ -155,6 +156,25 @@ class TemplateLoop:
             return None
         return None
 
+    def run_each(
+        self, steps: Iterable[tuple[int | None, tuple]], sequences: tuple,
+        take: Callable[[Any], Any],
+    ) -> Steps:
+        """Runs the template once for each (number, values) of `steps`, giving what it
+        outputs to `take`, until `take` gives something true; then closes the loop."""
+        body = self.body
+        try:
+            for number, values in steps:
+                self.fill(values, number, sequences)
+                result = (yield body) if body is not None else (yield from self.run_text())
+                if take(result):
+                    break
+        except BaseException as failure:
+            self.own(failure)
+            raise
+        finally:
+            self.close()
+
     def own(self, error: BaseException) -> None:
         """A failure inside the call made for a procedure's name is the template's, not
         that of a list the user never wrote."""
@@ -177,17 +197,10 @@ def run_template(
 ) -> Steps:
     """Runs a template once, on `values` (a generator: `yield from run_template(...)`);
     gives what it outputs, None if nothing (see `TemplateLoop.fill` for the others)."""
+    outputs: list[Any] = []
     loop = TemplateLoop(runtime, caller, template, len(values))
-    try:
-        loop.fill(values, number, sequences)
-        if loop.body is None:
-            return (yield from loop.run_text())
-        return (yield loop.body)
-    except BaseException as failure:
-        loop.own(failure)
-        raise
-    finally:
-        loop.close()
+    yield from loop.run_each([(number, values)], sequences, outputs.append)
+    return outputs[0]
 
 
 def _slot(runtime: Any, name: str) -> tuple:
