@@ -760,7 +760,7 @@ _GENERATED_WITH_MODEL = generated_cases_with_model()
 GENERATED = {f"gen-{i:03d}": text for i, (text, _) in enumerate(_GENERATED_WITH_MODEL)}
 MODEL_OUTPUT = {f"gen-{i:03d}": model for i, (_, model) in enumerate(_GENERATED_WITH_MODEL)}
 PROGRAMS = {f"prog-{name}": text for name, text in hand_written_cases().items()}
-TEMPLATE_COUNT = 300
+TEMPLATE_COUNT = 450
 TEMPLATES = {
     f"tpl-{i:03d}": text for i, text in enumerate(template_cases(TEMPLATE_COUNT, SEED))
 }
