@@ -186,3 +186,15 @@ def test_dotimes_counts_from_zero_and_dolist_goes_through_a_list() -> None:
 
 def test_hash_outside_a_template_is_repcount() -> None:
     assert Project().run("repeat 3 [type #]") == "123"
+
+
+def test_output_and_stop_leave_a_waiting_loop_in_a_process() -> None:
+    project = Project()
+    printed = project.run(
+        "to firstbig :l\nforeach :l [wait 1 if ? > 10 [output ?]]\noutput \"none\nend\n"
+        "to scan\nfor [i 1 5] [if :i = 3 [stop] wait 1 print :i]\nprint \"never\nend\n"
+        'launch [print firstbig [3 30 300] scan print "done]',
+        ticks=60,
+    )
+    assert printed == "30\n1\n2\ndone\n"
+    assert not project.interpreter.variables  # every binding of the loops put back
