@@ -45,6 +45,12 @@ MESSAGES: dict[str, str] = {
     "stopped": "Stopped!",
     "too_deep": "this instruction nests too deeply (thousands of levels inside each other)",
     "list_too_deep": "lists nested more than {depth} deep",
+    # --- iteration, templates, choice ---
+    "empty_clause": "Empty {name} clause",
+    "without_test": "{name} without test",
+    "too_many_items": "{name} would make {size} {what}: at most {most}",
+    "template_only": "{name} is only for a template (map, foreach, apply...)",
+    "transfer_only": "{name} is only for a transfer template",
     # --- catch and throw ---
     "no_catch": "Can't find catch tag for {tag}",
     "throw_error": 'Throw "Error',

@@ -86,6 +86,8 @@ class Interpreter(Environment, Generic[WorldT]):
         self.repcount = -1
         self.last_error: LogoError | None = None  # what carefully or catch "error caught
         self.unread_error: LogoError | None = None  # the same until `error` reads it
+        # Property lists (pprop, gprop): name → property → (the name as given, its value).
+        self.property_lists: dict[str, dict[str, tuple[Value, Value]]] = {}
         # Values hidden by `local`/`let` typed in a cell: never restored, as in UCBLogo a
         # top-level local is in effect a global.
         self.toplevel_saved: Bindings = []

@@ -83,6 +83,8 @@ class Runtime(GeneratedCodeRuntime, Protocol):
     primitives: dict[str, Primitive]
     last_error: LogoError | None  # what `carefully` or `catch "error` caught last
     unread_error: LogoError | None  # the same, until `error` reads it
+    # Property lists (pprop, gprop): name → property → (the name as given, its value).
+    property_lists: dict[str, dict[str, tuple[Value, Value]]]
 
     @property
     def world(self) -> World | None:
