@@ -105,3 +105,14 @@ export function frameStats(values) {
   const at = (fraction) => sorted[Math.min(sorted.length - 1, Math.floor(fraction * (sorted.length - 1) + 0.5))];
   return { median: at(0.5), p95: at(0.95), count: sorted.length };
 }
+
+/** Give the browser's timing functions, for the Ticker. */
+export function browserEnvironment(window) {
+  return {
+    requestAnimationFrame: window.requestAnimationFrame ? window.requestAnimationFrame.bind(window) : null,
+    cancelAnimationFrame: window.cancelAnimationFrame ? window.cancelAnimationFrame.bind(window) : null,
+    setTimeout: window.setTimeout.bind(window),
+    clearTimeout: window.clearTimeout.bind(window),
+    now: () => window.performance.now(),
+  };
+}

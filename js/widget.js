@@ -11,12 +11,20 @@
 // to compute. `generation` (a trait) changes when this widget's slider recomputed the run:
 // everything held is dropped and the new snapshot loaded. The view tells the kernel when it
 // is made and taken away ({type: "view", state}); the kernel closes a widget with no view.
+// Messages from the kernel go through one table (RECEIVERS, by type).
+//
+// The kernel declares the observer selector and the sliders as data (the `controls` trait,
+// rendered by controls.js). The playhead is the `tick` trait: written at most every 100 ms
+// while playing and exactly when play stops, a step, a reset or the timeline moves it; a
+// change from elsewhere (Python's seek) moves it here.
 
 import { base64ToBytes, decodeChunk } from "./decode.js";
+import { Controls } from "./controls.js";
+import { canvasGestures, element, statusText, toolbar } from "./toolbar.js";
 import { PlayerRecording } from "./recording.js";
 import { Player } from "./player.js";
 import { pannedViewport, zoomedViewport } from "./layout.js";
-import { AS_FAST_AS_POSSIBLE, Ticker, advancePlayhead, liveTicks, wantsLiveChunk } from "./schedule.js";
+import { Ticker, advancePlayhead, browserEnvironment, liveTicks, wantsLiveChunk } from "./schedule.js";
 
 // The synced traits this module reads (a Python test checks they are the ones declared).
 export const TRAITS = [
@@ -27,63 +35,23 @@ export const TRAITS = [
   "speed",
   "observer_choice",
   "observer_turtles",
-  "observer_labels",
-  "observer_inline",
+  "controls",
   "generation",
   "snapshot",
   "shown_tick",
   "live",
-  "initial",
+  "tick",
 ];
 
-const SPEEDS = [
-  [1, "1 tick/s"],
-  [5, "5 ticks/s"],
-  [15, "15 ticks/s"],
-  [30, "30 ticks/s"],
-  [60, "60 ticks/s"],
-  [120, "120 ticks/s"],
-  [240, "240 ticks/s"],
-  [600, "600 ticks/s"],
-  [AS_FAST_AS_POSSIBLE, "as fast as possible"],
-];
 const REQUEST_RETRY_MS = 15000; // a request unanswered this long (lost) may be sent again
-const WHEEL_ZOOM = 1.1;
 const PRINTED_LINES = 20; // what live processes printed: the latest lines are kept
+const PLAYHEAD_EVERY_MS = 100; // while playing, the `tick` trait is written at most this often
 
-function element(document, tag, attributes = {}, text = null) {
-  const node = document.createElement(tag);
-  for (const [name, value] of Object.entries(attributes)) node.setAttribute(name, value);
-  if (text !== null) node.textContent = text;
-  return node;
-}
-
-/** Give the browser's timing functions, for the Ticker. */
-function browserEnvironment(window) {
-  return {
-    requestAnimationFrame: window.requestAnimationFrame ? window.requestAnimationFrame.bind(window) : null,
-    cancelAnimationFrame: window.cancelAnimationFrame ? window.cancelAnimationFrame.bind(window) : null,
-    setTimeout: window.setTimeout.bind(window),
-    clearTimeout: window.clearTimeout.bind(window),
-    now: () => window.performance.now(),
-  };
-}
-
-/** Give the status line: tick, state, errors of processes. */
-export function statusText({ tick, lastTick, live, pending, errors, empty, problem = null }) {
-  if (empty) {
-    if (problem) return `kernel: ${problem}`;
-    return pending ? "loading…" : "nothing recorded yet";
-  }
-  let text = `tick ${tick} / ${lastTick}`;
-  if (live) text += pending ? " · live, computing…" : " · live";
-  if (errors && errors.length) {
-    const count = errors.length === 1 ? "1 process error" : `${errors.length} process errors`;
-    text += ` · ${count}: ${errors[errors.length - 1]}`;
-  }
-  if (problem) text += ` · kernel: ${problem}`;
-  return text;
-}
+/** What the view does with each kind of message from the kernel (unknown kinds: nothing). */
+export const RECEIVERS = {
+  chunk: (view, message, buffers) => view.takeChunk(message, buffers),
+  error: (view, message) => view.takeError(message),
+};
 
 /** The state of one view: per-page recordings, the playhead, requests in flight. */
 export class PageView {
@@ -95,7 +63,10 @@ export class PageView {
     this.stores = new Map(); // page name -> {recording, live, errors, pending, pendingSince}
     this.dataGeneration = model.get("generation");
     this.playing = false;
-    this.tick = 0; // the playhead, fractional while playing
+    this.tick = 0; // the playhead, fractional while playing (the `tick` trait: its floor)
+    this.tickWritten = -Infinity; // when this view last wrote the `tick` trait
+    this.writingTick = false; // the change of `tick` being handled is this view's own
+    this.seekTarget = null; // a tick asked for (Python's seek) beyond what a live view holds
     this.lastFrame = null;
     this.frameIntervals = [];
     this.dirty = true;
@@ -110,43 +81,22 @@ export class PageView {
     const pixelRatio = window.devicePixelRatio || 1;
     this.player = new Player(this.canvas, { pixelRatio });
     this._resize();
-    const controls = element(document, "div", { class: "mwturtle-controls" });
-    controls.style.cssText = "display:flex;flex-wrap:wrap;gap:4px;align-items:center;margin:4px 0;font:12px sans-serif";
-    const button = (action, label, title) => {
-      const node = element(document, "button", { "data-action": action, title, type: "button" }, label);
-      controls.appendChild(node);
-      return node;
-    };
-    this.playButton = button("play", "play", "play / pause");
-    button("step", "step", "one tick forward");
-    button("reset", "reset", "back to the start");
-    this.speedSelect = element(document, "select", { "data-control": "speed", title: "speed" });
-    for (const [value, label] of SPEEDS) this.speedSelect.appendChild(element(document, "option", { value: String(value) }, label));
-    controls.appendChild(this.speedSelect);
-    this.timeline = element(document, "input", { type: "range", min: "0", max: "0", value: "0", step: "1", "data-control": "timeline", title: "timeline" });
-    this.timeline.style.flex = "1 1 160px";
-    controls.appendChild(this.timeline);
-    button("zoom-out", "−", "zoom out");
-    button("zoom-in", "+", "zoom in");
-    button("fit", "fit", "fit what is drawn");
-    button("page-view", "page", "show the whole page");
-    this.pageSelect = element(document, "select", { "data-control": "page", title: "page" });
-    controls.appendChild(this.pageSelect);
-    this.observerSelect = element(document, "select", { "data-control": "observer", title: "seen from" });
-    controls.appendChild(this.observerSelect);
-    this.initialControls = this._initialControls(document);
+    const { row: controls, playButton, speedSelect, timeline, pageSelect } = toolbar(document);
+    Object.assign(this, { playButton, speedSelect, timeline, pageSelect });
+    const specified = element(document, "div", { class: "mwturtle-specified" });
+    this.controls = new Controls({ document, model, container: specified, hosts: { view: controls }, send: (message) => this.sendFromControl(message) });
     this.status = element(document, "div", { class: "mwturtle-status" });
     this.status.style.cssText = "font:12px monospace;color:#333;white-space:pre-wrap";
     this.printed = element(document, "pre", { class: "mwturtle-printed" });
     this.printed.style.cssText = "font:12px monospace;margin:2px 0;max-height:8em;overflow:auto";
-    this.root.append(this.canvas, controls, this.initialControls, this.status, this.printed);
+    this.root.append(this.canvas, controls, specified, this.status, this.printed);
     el.appendChild(this.root);
     this.root.__mwturtle = this; // an inspection hook for tests and benchmarks
 
     this._syncSpeed();
     this._syncPages();
     this._syncObserver();
-    this._syncInitial();
+    this.controls.render(model.get("controls"));
     this._bindControls();
     this._bindModel();
     this.ticker = new Ticker(environment || browserEnvironment(window), (now) => this.frame(now));
@@ -155,35 +105,9 @@ export class PageView {
     this.requestDraw();
   }
 
-  /** The turtle selector and the initial velocity and mass inputs (the sliders' row). */
-  _initialControls(document) {
-    const row = element(document, "div", { class: "mwturtle-initial" });
-    row.style.cssText = "display:flex;flex-wrap:wrap;gap:6px;align-items:center;margin:2px 0;font:12px sans-serif";
-    this.turtleSelect = element(document, "select", { "data-control": "turtle", title: "turtle" });
-    row.append(element(document, "span", {}, "turtle"), this.turtleSelect);
-    this.initialInputs = {};
-    for (const [name, step] of [["vx", "0.01"], ["vy", "0.01"], ["mass", "0.1"]]) {
-      const input = element(document, "input", { type: "number", step, "data-control": name, title: name });
-      input.style.width = "6em";
-      row.append(element(document, "span", {}, name), input);
-      this.initialInputs[name] = input;
-    }
-    return row;
-  }
-
-  _syncInitial() {
-    const initial = this.model.get("initial") || {};
-    const names = Object.keys(initial);
-    this.initialControls.style.display = names.length ? "flex" : "none";
-    const document = this.el.ownerDocument;
-    const current = names.includes(this.turtleSelect.value) ? this.turtleSelect.value : names[0];
-    this.turtleSelect.replaceChildren(...names.map((name) => element(document, "option", { value: name }, name)));
-    if (current === undefined) return;
-    this.turtleSelect.value = current;
-    const state = initial[current];
-    this.initialInputs.vx.value = String(state.velocity[0]);
-    this.initialInputs.vy.value = String(state.velocity[1]);
-    this.initialInputs.mass.value = String(state.mass);
+  /** The "seen from" selector (a control made from its spec, kept for the tests). */
+  get observerSelect() {
+    return this.controls.input("observer");
   }
 
   /** Send a message to the kernel, unless the widget is gone (closed by the kernel). */
@@ -195,7 +119,8 @@ export class PageView {
     }
   }
 
-  /** Start from the page as its cell left it (the snapshot), or ask the kernel for it. */
+  /** Start from the page as its cell left it (the snapshot), or ask the kernel for it: at
+   * the `tick` trait (where the views of this figure were), within the snapshot. */
   _loadSnapshot() {
     const page = this.model.get("page");
     const snapshot = this.model.get("snapshot");
@@ -208,9 +133,49 @@ export class PageView {
     store.recording.applyChunk(decodeChunk(snapshot));
     store.live = Boolean(this.model.get("live"));
     this.player.setRecording(store.recording);
-    const shown = this.model.get("shown_tick");
-    this.tick = Math.max(store.recording.firstTick, Math.min(store.recording.lastTick, shown ?? store.recording.lastTick));
+    const shown = this.model.get("shown_tick") ?? store.recording.lastTick;
+    const wanted = Math.min(shown, this.model.get("tick") ?? shown);
+    this.tick = Math.max(store.recording.firstTick, Math.min(store.recording.lastTick, wanted));
+    this.writeTick(); // only if the trait was past the snapshot
     this.requestDraw();
+  }
+
+  /** Write the playhead to the `tick` trait (if it changed): `throttled` while playing, at
+   * most every PLAYHEAD_EVERY_MS; exactly when it stops, steps or seeks. */
+  writeTick({ throttled = false, now = null } = {}) {
+    const tick = Math.floor(this.tick);
+    if (this.seekTarget !== null || tick === this.model.get("tick")) return;
+    const time = now ?? this.now();
+    if (throttled && time - this.tickWritten < PLAYHEAD_EVERY_MS) return;
+    this.tickWritten = time;
+    this.writingTick = true;
+    try {
+      this.model.set("tick", tick);
+      this.model.save_changes();
+    } finally {
+      this.writingTick = false;
+    }
+  }
+
+  /** The `tick` trait changed elsewhere (Python, another view of this figure): go there;
+   * on a live page past what this view holds, ask the kernel for the ticks up to it. */
+  _followTick() {
+    if (this.writingTick) return;
+    const wanted = this.model.get("tick");
+    if (!Number.isInteger(wanted) || wanted === Math.floor(this.tick)) return;
+    const store = this.store();
+    const last = store.recording.empty ? 0 : store.recording.lastTick;
+    if (wanted > last && store.live) {
+      this.seekTarget = wanted;
+      this.request(last, wanted - last);
+    } else {
+      this.seekTarget = null;
+    }
+    this.seek(wanted);
+  }
+
+  now() {
+    return this.window.performance ? this.window.performance.now() : Date.now();
   }
 
   // --- model ------------------------------------------------------------------------------
@@ -232,13 +197,13 @@ export class PageView {
       this.stores.clear();
       this.player.setRecording(null);
       this.playing = false;
+      this.seekTarget = null;
       this._loadSnapshot();
     });
-    this._on("change:initial", () => this._syncInitial());
+    this._on("change:controls", () => this.controls.render(this.model.get("controls")));
+    this._on("change:tick", () => this._followTick());
     this._on("change:observer_choice", () => this._syncObserver());
     this._on("change:observer_turtles", () => this._syncObserver());
-    this._on("change:observer_labels", () => this._syncObserver());
-    this._on("change:observer_inline", () => this._syncObserver());
     this._on("change:speed", () => this._syncSpeed());
     this._on("change:pages", () => this._syncPages());
     this._on("change:page", () => {
@@ -246,6 +211,8 @@ export class PageView {
       const store = this.store();
       this.player.setRecording(store.recording.empty ? null : store.recording);
       this.tick = store.recording.empty ? 0 : store.recording.lastTick;
+      this.seekTarget = null;
+      this.writeTick();
       this.request(store.recording.empty ? 0 : store.recording.lastTick);
       this.requestDraw();
     });
@@ -281,11 +248,6 @@ export class PageView {
     const choice = this.model.get("observer_choice");
     const observer = choice !== null && choice >= 0 && choice < turtles.length ? turtles[choice] : -1;
     this.player.setObserver(observer);
-    const labels = this.model.get("observer_labels");
-    const document = this.el.ownerDocument;
-    this.observerSelect.replaceChildren(...labels.map((label, index) => element(document, "option", { value: String(index) }, label)));
-    this.observerSelect.value = String(choice ?? 0);
-    this.observerSelect.style.display = this.model.get("observer_inline") ? "" : "none";
     this.requestDraw();
   }
 
@@ -307,37 +269,12 @@ export class PageView {
       this.model.set("page", this.pageSelect.value);
       this.model.save_changes();
     });
-    this._listen(this.observerSelect, "change", () => {
-      this.model.set("observer_choice", Number(this.observerSelect.value));
-      this.model.save_changes();
-    });
-    this._listen(this.turtleSelect, "change", () => this._syncInitial());
-    for (const [name, input] of Object.entries(this.initialInputs)) {
-      this._listen(input, "change", () => this.changeInitial(name, Number(input.value)));
-    }
-    this._listen(this.canvas, "wheel", (event) => {
-      event.preventDefault();
-      const box = this.canvas.getBoundingClientRect();
-      const factor = event.deltaY < 0 ? WHEEL_ZOOM : 1 / WHEEL_ZOOM;
-      this.zoom(factor, event.clientX - box.left, event.clientY - box.top);
-    }, { passive: false });
-    let drag = null;
-    this._listen(this.canvas, "pointerdown", (event) => {
-      drag = { x: event.clientX, y: event.clientY };
-      if (this.canvas.setPointerCapture) this.canvas.setPointerCapture(event.pointerId);
-    });
-    this._listen(this.canvas, "pointermove", (event) => {
-      if (!drag) return;
-      const dx = event.clientX - drag.x;
-      const dy = event.clientY - drag.y;
-      drag = { x: event.clientX, y: event.clientY };
-      if (dx || dy) {
+    canvasGestures(this.canvas, (...listened) => this._listen(...listened), {
+      zoom: (factor, x, y) => this.zoom(factor, x, y),
+      pan: (dx, dy) => {
         this.player.setViewport(pannedViewport(this.player.viewport(), dx, dy));
         this.requestDraw();
-      }
-    });
-    this._listen(this.canvas, "pointerup", () => {
-      drag = null;
+      },
     });
   }
 
@@ -351,6 +288,7 @@ export class PageView {
       }
       this.playing = !this.playing;
       this.lastFrame = null;
+      if (!this.playing) this.writeTick(); // paused: exactly where it stopped
     } else if (action === "step") {
       this.playing = false;
       if (!recording.empty && this.tick >= recording.lastTick && this.store().live) {
@@ -371,13 +309,8 @@ export class PageView {
     this.requestDraw();
   }
 
-  /** A slider moved: ask the kernel to recompute the run with that initial value. */
-  changeInitial(name, value) {
-    const turtle = this.turtleSelect.value;
-    if (!turtle || !Number.isFinite(value)) return;
-    const message = { type: "initial", turtle };
-    if (name === "mass") message.mass = value;
-    else message.velocity = [Number(this.initialInputs.vx.value), Number(this.initialInputs.vy.value)];
+  /** A control sent a message (a slider moved: recompute the run): wait for the answer. */
+  sendFromControl(message) {
     const store = this.store();
     store.pending = true;
     store.problem = null;
@@ -395,6 +328,7 @@ export class PageView {
     const last = recording.empty ? 0 : recording.lastTick;
     const first = recording.empty ? 0 : recording.firstTick;
     this.tick = Math.max(first, Math.min(last, tick));
+    this.writeTick();
     this.requestDraw();
   }
 
@@ -420,17 +354,27 @@ export class PageView {
     this._tell({ type: "request", page, from_tick: fromTick, generation: this.dataGeneration, advance });
   }
 
-  /** Take a message from the kernel. */
+  /** Take a message from the kernel: its type's entry in RECEIVERS handles it. */
   receive(message, buffers) {
-    if (message && message.type === "error") {
-      const store = this.store(typeof message.page === "string" ? message.page : undefined);
-      store.pending = false;
-      store.problem = String(message.message);
-      if (message.about === "request") store.live = false; // asking again would fail again
-      this.requestDraw();
-      return;
+    const receiver = message && Object.hasOwn(RECEIVERS, message.type) ? RECEIVERS[message.type] : null;
+    if (receiver) receiver(this, message, buffers);
+  }
+
+  /** The kernel could not act on a message: end the wait, show why. */
+  takeError(message) {
+    const store = this.store(typeof message.page === "string" ? message.page : undefined);
+    store.pending = false;
+    store.problem = String(message.message);
+    if (message.about === "request") {
+      store.live = false; // asking again would fail again
+      this.seekTarget = null;
+      this.writeTick();
     }
-    if (!message || message.type !== "chunk") return;
+    this.requestDraw();
+  }
+
+  /** Records of a page from a tick on: take what fits. */
+  takeChunk(message, buffers) {
     if (message.generation !== this.dataGeneration) return; // from before a recomputation
     const store = this.store(message.page);
     store.problem = null;
@@ -451,8 +395,23 @@ export class PageView {
       if (this.player.recording !== recording) this.player.setRecording(recording);
       else if (!result.stable) this.player.invalidate();
       if (wasEnd && !this.playing) this.tick = recording.lastTick; // show what a cell did
+      this._reachSeekTarget(store);
+      this.writeTick();
     }
     this.requestDraw();
+  }
+
+  /** A seek past what a live view held: go on asking until it is there (or the run ends). */
+  _reachSeekTarget(store) {
+    if (this.seekTarget === null) return;
+    const last = store.recording.lastTick;
+    if (last >= this.seekTarget || !store.live) {
+      const target = this.seekTarget;
+      this.seekTarget = null;
+      this.seek(target);
+    } else {
+      this.request(last, this.seekTarget - last);
+    }
   }
 
   /** Show what the processes printed while the kernel ran live ticks (the latest lines). */
@@ -482,6 +441,7 @@ export class PageView {
         this.request(last, liveTicks(speed));
       }
       if (!store.live && !store.pending && this.tick >= last) this.playing = false; // the end
+      this.writeTick({ throttled: this.playing, now });
       this.lastFrame = now;
       this.dirty = true;
     } else {

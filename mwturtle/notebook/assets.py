@@ -26,6 +26,8 @@ MODULES = (
     "layout.js",
     "schedule.js",
     "player.js",
+    "toolbar.js",
+    "controls.js",
     "widget.js",
 )
 STANDALONE = "standalone.js"

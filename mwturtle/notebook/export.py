@@ -17,6 +17,7 @@ from ..views.animation import FORMATS, FPS, FRAMES, animation_ticks, render_anim
 from ..views.png import render_png
 from ..views.svg import render_svg
 from .assets import js_bundle
+from .controls import page_controls
 from .serialization import chunk_base64
 
 GIF_FRAMES = FRAMES
@@ -85,8 +86,10 @@ def render_html(
         "observer_turtles": numbers,
         "observer_labels": labels,
         "observer_inline": True,
+        "controls": page_controls(labels, True, {}),  # the "seen from" selector
         "generation": 0,
         "revision": 0,
+        "tick": 0,
     }
     bundle = js_bundle("standalone.js")
     if "</script" in bundle.lower() or "<!--" in bundle:

@@ -7,6 +7,8 @@ waits on a request that was dropped.
     {type: "view", state: "opened" | "closed"}               -> counted, no answer
     anything else                                            -> error
 
+`PARSERS` is the table of what the browser may send, by type (the widget's `handlers` has
+the same keys, and `js/widget.js` `RECEIVERS` is the table the other way).
 `ProjectLink` is what the widgets of one project share: the generation of its run (it
 changes when a slider recomputes it) and the errors of live ticks.
 """
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -73,47 +76,67 @@ class ViewChange:
     opened: bool
 
 
-def parse(content: Any, default_page: str) -> Request | InitialChange | ViewChange:
+Message = Request | InitialChange | ViewChange
+
+
+def _request(content: dict[str, Any], default_page: str) -> Request:
+    page = content.get("page") or default_page
+    if not isinstance(page, str):
+        raise MessageError(f"page must be a page name, not {page!r}")
+    generation = content.get("generation")
+    if generation is not None:
+        generation = _whole(content, "generation")
+    return Request(
+        page=page,
+        from_tick=_whole(content, "from_tick"),
+        generation=generation,
+        advance=min(_whole(content, "advance"), MAX_ADVANCE),
+    )
+
+
+def _initial(content: dict[str, Any], _default_page: str) -> InitialChange:
+    turtle = content.get("turtle")
+    if not isinstance(turtle, str) or not turtle:
+        raise MessageError(f"turtle must be a turtle's name, not {turtle!r}")
+    velocity = content.get("velocity")
+    mass = content.get("mass")
+    if velocity is None and mass is None:
+        raise MessageError("an initial change gives a velocity or a mass")
+    if velocity is not None:
+        if not isinstance(velocity, list | tuple) or len(velocity) != 2:
+            raise MessageError(f"velocity must be [vx vy], not {velocity!r}")
+        velocity = (_number(velocity[0], "vx"), _number(velocity[1], "vy"))
+    return InitialChange(
+        turtle=turtle,
+        velocity=velocity,
+        mass=None if mass is None else _number(mass, "mass"),
+    )
+
+
+def _view(content: dict[str, Any], _default_page: str) -> ViewChange:
+    state = content.get("state")
+    if state not in VIEW_STATES:
+        raise MessageError(f"a view is opened or closed, not {state!r}")
+    return ViewChange(opened=state == "opened")
+
+
+# What each type of browser message is read as.
+PARSERS: dict[str, Callable[[dict[str, Any], str], Message]] = {
+    "request": _request,
+    "initial": _initial,
+    "view": _view,
+}
+
+
+def parse(content: Any, default_page: str) -> Message:
     """Give what a browser message asks for; raises MessageError with the answer's text."""
     if not isinstance(content, dict):
         raise MessageError(f"a message must be a JSON object, not {type(content).__name__}")
     kind = content.get("type")
-    if kind == "request":
-        page = content.get("page") or default_page
-        if not isinstance(page, str):
-            raise MessageError(f"page must be a page name, not {page!r}")
-        generation = content.get("generation")
-        if generation is not None:
-            generation = _whole(content, "generation")
-        return Request(
-            page=page,
-            from_tick=_whole(content, "from_tick"),
-            generation=generation,
-            advance=min(_whole(content, "advance"), MAX_ADVANCE),
-        )
-    if kind == "initial":
-        turtle = content.get("turtle")
-        if not isinstance(turtle, str) or not turtle:
-            raise MessageError(f"turtle must be a turtle's name, not {turtle!r}")
-        velocity = content.get("velocity")
-        mass = content.get("mass")
-        if velocity is None and mass is None:
-            raise MessageError("an initial change gives a velocity or a mass")
-        if velocity is not None:
-            if not isinstance(velocity, list | tuple) or len(velocity) != 2:
-                raise MessageError(f"velocity must be [vx vy], not {velocity!r}")
-            velocity = (_number(velocity[0], "vx"), _number(velocity[1], "vy"))
-        return InitialChange(
-            turtle=turtle,
-            velocity=velocity,
-            mass=None if mass is None else _number(mass, "mass"),
-        )
-    if kind == "view":
-        state = content.get("state")
-        if state not in VIEW_STATES:
-            raise MessageError(f"a view is opened or closed, not {state!r}")
-        return ViewChange(opened=state == "opened")
-    raise MessageError(f"unknown message type {kind!r}")
+    parser = PARSERS.get(kind) if isinstance(kind, str) else None
+    if parser is None:
+        raise MessageError(f"unknown message type {kind!r}")
+    return parser(content, default_page)
 
 
 def error_message(text: str, page: str, about: Any) -> dict[str, Any]:

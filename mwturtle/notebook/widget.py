@@ -1,6 +1,8 @@
 """The page widget: one anywidget (`js/widget.js` is its front end) that draws a page's
 recording in the browser, with its own controls: play, timeline, zoom, the observer, and
-the initial velocity and mass of a turtle.
+the initial velocity and mass of a turtle. The observer selector and the initial values are
+declared as data (`controls`, built by `notebook/controls.py`); the playhead is the `tick`
+trait, which the browser writes and Python may set to seek.
 
 **A cell's figure is its own.** A widget is made when a cell ends and keeps what the page
 was then: its recording up to that tick (`snapshot`, bytes), the tick (`shown_tick`), the
@@ -19,6 +21,7 @@ from __future__ import annotations
 
 import base64
 import html
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -30,10 +33,12 @@ from ..recording import Recording
 from ..views.png import render_png
 from ..world.page import Page
 from .assets import js_bundle
+from .controls import page_controls
 from .frontends import options
 from .lifecycle import on_screen
 from .messages import (
     InitialChange,
+    Message,
     MessageError,
     ProjectLink,
     Request,
@@ -81,8 +86,9 @@ def static_bundle(png: bytes, summary: str, width: int, height: int) -> dict[str
 
 
 class PageWidget(anywidget.AnyWidget):
-    """A page of a project as a cell left it, played in the browser. The traits are view
-    state the browser reads (`js/widget.js` lists the same names in TRAITS)."""
+    """A page of a project as a cell left it, played in the browser. The synced traits are
+    view state the browser reads (`js/widget.js` lists the same names in TRAITS); the others
+    are Python's, and the `controls` the browser draws are made from them."""
 
     _esm = js_bundle()
 
@@ -95,11 +101,14 @@ class PageWidget(anywidget.AnyWidget):
     # Ticks per second while playing; 0 is as fast as possible.
     speed = traitlets.Float(60.0).tag(sync=True)
     # The observer: a position in `observer_turtles` (turtle numbers, -1 the page);
-    # `observer_labels` names them. The selector is the view's own (`observer_inline`).
+    # `observer_labels` names them. The selector is a control (when `observer_inline`).
     observer_choice = traitlets.Int(0, allow_none=True).tag(sync=True)
     observer_turtles = traitlets.List(traitlets.Int(), [-1]).tag(sync=True)
-    observer_labels = traitlets.List(traitlets.Unicode(), [PAGE_LABEL]).tag(sync=True)
-    observer_inline = traitlets.Bool(True).tag(sync=True)
+    observer_labels = traitlets.List(traitlets.Unicode(), [PAGE_LABEL])
+    observer_inline = traitlets.Bool(True)
+    # The controls the browser draws besides its own (notebook/controls.py): made from
+    # `observer_labels`, `observer_inline` and `initial` whenever they change.
+    controls = traitlets.List(traitlets.Dict()).tag(sync=True)
     # Changes when this widget's slider recomputed the run: the browser drops what it holds.
     generation = traitlets.Int(0).tag(sync=True)
     # The cell's recording (Recording.to_bytes), the tick it ended at, and whether the
@@ -107,8 +116,13 @@ class PageWidget(anywidget.AnyWidget):
     snapshot = traitlets.Bytes(b"").tag(sync=True)
     shown_tick = traitlets.Int(0).tag(sync=True)
     live = traitlets.Bool(False).tag(sync=True)
+    # The playhead: the tick the views show. The browser writes it at most every 100 ms
+    # while playing and exactly when play stops, a step, a reset or the timeline moves it;
+    # set from Python, it moves the views there (a live view asks the kernel for the ticks).
+    # It is one number: a saved notebook's widget state does not grow as it plays.
+    tick = traitlets.Int(0).tag(sync=True)
     # The sliders: each turtle's velocity and mass at the clock's zero ({} hides them).
-    initial = traitlets.Dict().tag(sync=True)
+    initial = traitlets.Dict()
 
     def __init__(
         self,
@@ -146,6 +160,7 @@ class PageWidget(anywidget.AnyWidget):
             observer_labels=labels,
             **self._snapshot_traits(shown),  # so the widget opens with all it shows
         )
+        self._make_controls()
         self._views = 0
         self._keep(shown)
         self.sent_messages = 0  # chunks sent, for the tests
@@ -157,6 +172,7 @@ class PageWidget(anywidget.AnyWidget):
         return {
             "snapshot": shown.recording.to_bytes(0),
             "shown_tick": shown.recording.last_tick,
+            "tick": shown.recording.last_tick,
             "live": shown.scheduler.alive,
             "initial": self._initial_values(shown),
             "generation": self.link.generation,
@@ -174,6 +190,16 @@ class PageWidget(anywidget.AnyWidget):
         with self.hold_sync():
             for name, value in self._snapshot_traits(shown).items():
                 setattr(self, name, value)
+
+    @traitlets.observe("observer_labels", "observer_inline", "initial")
+    def _make_controls(self, _change: Any = None) -> None:
+        self.controls = page_controls(self.observer_labels, self.observer_inline, self.initial)
+
+    @traitlets.validate("tick")
+    def _tick_from_0(self, proposal: Any) -> int:
+        if proposal["value"] < 0:
+            raise traitlets.TraitError(f"tick must be 0 or more, not {proposal['value']}")
+        return int(proposal["value"])
 
     def _initial_values(self, shown: Page) -> dict[str, dict[str, Any]]:
         if shown is not self.project.world.page:
@@ -252,19 +278,19 @@ class PageWidget(anywidget.AnyWidget):
 
     # --- the browser's messages ----------------------------------------------------------
 
+    def handlers(self) -> dict[str, Callable[[Any], None]]:
+        """What the widget does with each type of message from the browser (the keys are
+        those of `messages.PARSERS`; a test checks both and what the browser sends)."""
+        return {"request": self._answer, "initial": self._recompute, "view": self._count_view}
+
     def _on_message(self, _widget: Any, content: Any, _buffers: list[bytes]) -> None:
         """Answer every message: a chunk, or an error the view shows (never silence)."""
         about = content.get("type") if isinstance(content, dict) else None
         page = self.page
         try:
-            message = parse(content, self.page)
-            if isinstance(message, ViewChange):
-                self._count_view(message.opened)
-            elif isinstance(message, InitialChange):
-                self._recompute(message)
-            else:
-                page = message.page
-                self._answer(message)
+            message: Message = parse(content, self.page)
+            page = getattr(message, "page", page)
+            self.handlers()[content["type"]](message)  # parse checked the type
         except MessageError as error:
             self.send(error_message(str(error), page, about))
         except Exception as error:  # the view waits for an answer: a failure is one too
@@ -302,8 +328,9 @@ class PageWidget(anywidget.AnyWidget):
         self.send(content, buffers)
         self.sent_messages += 1
 
-    def _count_view(self, opened: bool) -> None:
+    def _count_view(self, change: ViewChange) -> None:
         """Close the widget when the browser took its last view away (output cleared)."""
+        opened = change.opened
         self._views = self._views + 1 if opened else max(0, self._views - 1)
         if not opened and self._views == 0:
             self.close()

@@ -135,14 +135,37 @@ export const DEFAULT_TRAITS = {
   speed: 60,
   observer_choice: 0,
   observer_turtles: [-1, 0, 1],
-  observer_labels: ["page", "a", "b"],
-  observer_inline: false,
+  controls: [],
   generation: 0,
   snapshot: null,
   shown_tick: 0,
   live: false,
-  initial: {},
+  tick: 0,
 };
+
+const ref = (name) => ({ $: name });
+
+/** The specs of the turtle selector and its initial-value inputs, as
+ * mwturtle/notebook/controls.py `initial_controls` gives them (a Python test compares). */
+export function initialSpecs(initial) {
+  const names = Object.keys(initial);
+  if (!names.length) return [];
+  const velocity = { type: "initial", turtle: ref("turtle"), velocity: [ref("vx"), ref("vy")] };
+  const mass = { type: "initial", turtle: ref("turtle"), mass: ref("mass") };
+  const values = (pick) => Object.fromEntries(names.map((name) => [name, pick(initial[name])]));
+  const input = (name, step, pick, send) => ({ kind: "number", name, label: name, group: "initial", step, of: "turtle", values: values(pick), send });
+  return [
+    { kind: "choice", name: "turtle", label: "turtle", group: "initial", options: names, value: names[0] },
+    input("vx", 0.01, (state) => state.velocity[0], velocity),
+    input("vy", 0.01, (state) => state.velocity[1], velocity),
+    input("mass", 0.1, (state) => state.mass, mass),
+  ];
+}
+
+/** The "seen from" selector's spec, as controls.py `observer_control` gives it. */
+export function observerSpec(labels) {
+  return { kind: "choice", name: "observer", label: "seen from", group: "view", options: labels, trait: "observer_choice" };
+}
 
 /** A 2D context that counts what is drawn. */
 class FakeContext {

@@ -1,7 +1,8 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import widget, { PageView, TRAITS, statusText } from "../../js/widget.js";
-import { FakeModel, DEFAULT_TRAITS, fakeWindow, walkChunk } from "./helpers.mjs";
+import widget, { PageView, TRAITS } from "../../js/widget.js";
+import { statusText } from "../../js/toolbar.js";
+import { FakeModel, DEFAULT_TRAITS, fakeWindow, initialSpecs, observerSpec, walkChunk } from "./helpers.mjs";
 
 function mount(traits = {}) {
   const { window, el } = fakeWindow();
@@ -113,7 +114,7 @@ test("a recomputation drops everything; chunks of older generations are ignored"
 });
 
 test("a view starts from its cell's snapshot, at the cell's tick, asking nothing", () => {
-  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 6, live: true });
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 6, tick: 6, live: true });
   window.frame();
   assert.equal(requests(model).length, 0, "the snapshot is all it needs");
   assert.equal(view.tick, 6);
@@ -141,22 +142,56 @@ test("an error answer ends the wait and shows in the status line", () => {
   assert.match(view.status.textContent, /kernel: there is no page named page1/);
 });
 
-test("the turtle's initial values: shown from the trait, a change asks for a recomputation", () => {
+test("the turtle's initial values: controls from their specs, a change asks for a recomputation", () => {
   const initial = { a: { velocity: [1, 2], mass: 1 }, b: { velocity: [0, 0.5], mass: 3 } };
-  const { model, view } = mount({ snapshot: new DataView(walkChunk(5)), initial });
-  assert.equal(view.initialControls.style.display, "flex");
-  assert.equal(view.initialInputs.vy.value, "2");
-  view.turtleSelect.value = "b";
-  view.turtleSelect.dispatch("change");
-  assert.equal(view.initialInputs.mass.value, "3");
-  view.initialInputs.vy.value = "4";
-  view.initialInputs.vy.dispatch("change");
+  const { model, view } = mount({ snapshot: new DataView(walkChunk(5)), controls: initialSpecs(initial) });
+  const row = view.controls.holder("initial");
+  assert.equal(row.style.display, "flex");
+  const input = (name) => view.controls.input(name);
+  assert.equal(input("vy").value, "2");
+  assert.equal(input("vx").getAttribute("step"), "0.01");
+  assert.equal(input("mass").getAttribute("step"), "0.1");
+  input("turtle").value = "1"; // the option's index: b
+  input("turtle").dispatch("change");
+  assert.equal(input("mass").value, "3");
+  assert.equal(input("vy").value, "0.5");
+  input("vy").value = "4";
+  input("vy").dispatch("change");
   assert.deepEqual(model.sent.at(-1), { type: "initial", turtle: "b", velocity: [0, 4] });
-  view.initialInputs.mass.value = "2";
-  view.initialInputs.mass.dispatch("change");
+  assert.equal(view.store().pending, true, "the view waits for the recomputation");
+  input("mass").value = "2";
+  input("mass").dispatch("change");
   assert.deepEqual(model.sent.at(-1), { type: "initial", turtle: "b", mass: 2 });
-  const { view: plain } = mount();
-  assert.equal(plain.initialControls.style.display, "none", "no sliders without initial values");
+  const sent = model.sent.length;
+  input("mass").value = "";
+  input("mass").dispatch("change");
+  assert.equal(model.sent.length, sent, "an empty field sends nothing");
+  // The kernel recomputed: new specs; the same elements, the turtle chosen stays chosen.
+  const element = input("vy");
+  model.set("controls", initialSpecs({ a: initial.a, b: { velocity: [0, 4], mass: 2 } }));
+  assert.equal(input("vy"), element, "a re-render keeps the element (and its focus)");
+  assert.equal(input("turtle").value, "1");
+  assert.equal(input("vy").value, "4");
+  model.set("controls", []);
+  assert.equal(row.style.display, "none", "no sliders without initial values");
+  assert.equal(input("vy"), null);
+});
+
+test("the observer selector is a control bound to the observer_choice trait", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(5)), controls: [observerSpec(["page", "a", "b"])] });
+  const select = view.observerSelect;
+  assert.equal(select.getAttribute("data-control"), "observer");
+  assert.deepEqual(select.children.map((option) => option.textContent), ["page", "a", "b"]);
+  assert.equal(select.parent.parent, view.playButton.parent, "in the player's own row");
+  select.value = "2";
+  select.dispatch("change");
+  assert.equal(model.get("observer_choice"), 2);
+  assert.equal(model.saved, 1);
+  window.frame();
+  assert.equal(view.player.observer, 1);
+  model.set("observer_choice", 1); // from Python
+  assert.equal(select.value, "1");
+  assert.equal(view.player.observer, 0);
 });
 
 test("the view tells the kernel when it is made and taken away", () => {

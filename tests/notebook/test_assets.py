@@ -40,7 +40,7 @@ def test_the_bundle_is_one_valid_es_module(tmp_path, entry: str) -> None:
         text=True,
     )
     expected = (
-        "PageView TRAITS default statusText"
+        "PageView RECEIVERS TRAITS default"
         if entry == "widget.js"
         else "StandaloneModel mountStandalone"
     )
