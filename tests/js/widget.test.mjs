@@ -247,3 +247,94 @@ test("the status line", () => {
   assert.equal(statusText({ empty: true, pending: true }), "loading…");
   assert.equal(statusText({ empty: true, pending: false, problem: "gone" }), "kernel: gone");
 });
+
+// --- the playhead as the `tick` trait ------------------------------------------------------
+
+/** Record every write of the `tick` trait: [clock, value]. */
+function tickWrites(model, window) {
+  const writes = [];
+  const save = model.save_changes.bind(model);
+  model.save_changes = () => {
+    writes.push([window.time, model.get("tick")]);
+    save();
+  };
+  return writes;
+}
+
+test("while playing, the tick trait follows the playhead at most every 100 ms", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(200)), shown_tick: 0, tick: 0 });
+  const writes = tickWrites(model, window);
+  view.act("play");
+  for (let elapsed = 0; elapsed < 1000; elapsed += 16) {
+    window.frame(16);
+    assert.equal(model.get("tick") <= Math.floor(view.tick), true);
+  }
+  assert.ok(view.tick > 50 && view.tick < 70, `tick ${view.tick}`);
+  assert.ok(writes.length >= 8 && writes.length <= 11, `${writes.length} writes in 1 s`);
+  for (let index = 1; index < writes.length; index += 1) {
+    assert.ok(writes[index][0] - writes[index - 1][0] >= 100, "at most every 100 ms");
+    assert.ok(writes[index][1] > writes[index - 1][1], "forward");
+  }
+  window.frame(16);
+  view.act("play"); // pause, within 100 ms of the last write
+  assert.equal(model.get("tick"), Math.floor(view.tick), "exactly where it stopped");
+  const count = writes.length;
+  for (let index = 0; index < 10; index += 1) window.frame(16);
+  assert.equal(writes.length, count, "paused: nothing more is written");
+});
+
+test("step, reset, the timeline and the end of the run write the tick exactly", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10 });
+  const writes = tickWrites(model, window);
+  view.act("reset");
+  assert.equal(model.get("tick"), 0);
+  view.act("step");
+  assert.equal(model.get("tick"), 1);
+  view.timeline.value = "7";
+  view.timeline.dispatch("input");
+  assert.equal(model.get("tick"), 7);
+  view.act("play");
+  for (let index = 0; index < 30; index += 1) window.frame(16);
+  assert.equal(view.playing, false);
+  assert.equal(model.get("tick"), 10, "the end of the run");
+  assert.deepEqual(writes.map(([, tick]) => tick).slice(0, 3), [0, 1, 7]);
+  assert.equal(writes.at(-1)[1], 10);
+});
+
+test("Python sets the tick: the view seeks there, and writes back only a tick it clamped", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10 });
+  const writes = tickWrites(model, window);
+  model.set("tick", 4);
+  window.frame();
+  assert.equal(view.tick, 4);
+  assert.equal(view.player.lastDrawn.tick, 4);
+  assert.deepEqual(writes, [], "the view's own tick is the trait's: nothing written back");
+  model.set("tick", 50);
+  assert.equal(view.tick, 10, "a finished run ends at 10");
+  assert.equal(model.get("tick"), 10, "... and the trait says so");
+  assert.equal(requests(model).length, 0);
+});
+
+test("a seek past what a live view holds asks the kernel for the ticks up to it", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10, live: true });
+  model.set("tick", 80);
+  assert.deepEqual(model.sent.at(-1), { type: "request", page: "page1", from_tick: 10, generation: 0, advance: 70 });
+  assert.equal(model.get("tick"), 80, "the trait waits for the ticks");
+  model.emit("msg:custom", ...chunkReply(0, 10, true, walkChunk(40, { tickFrom: 10 })));
+  assert.deepEqual(model.sent.at(-1), { type: "request", page: "page1", from_tick: 40, generation: 0, advance: 40 });
+  model.emit("msg:custom", ...chunkReply(0, 40, true, walkChunk(90, { tickFrom: 40 })));
+  window.frame();
+  assert.equal(view.tick, 80);
+  assert.equal(view.player.lastDrawn.tick, 80);
+  assert.equal(model.get("tick"), 80);
+});
+
+test("a view opens at the tick trait, never past its cell's tick", () => {
+  const earlier = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 4 });
+  assert.equal(earlier.view.tick, 4, "where the figure's views were");
+  assert.equal(earlier.model.saved, 0);
+  const later = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 400, live: true });
+  assert.equal(later.view.tick, 10, "the cell's picture, whatever was played since");
+  assert.equal(later.model.get("tick"), 10);
+  assert.equal(requests(later.model).length, 0);
+});

@@ -9,6 +9,7 @@ import io
 
 import numpy as np
 import pytest
+import traitlets
 from ipywidgets.widgets.widget import _instances
 from PIL import Image
 
@@ -327,3 +328,43 @@ def test_project_view_gives_the_widget() -> None:
     widget = e1(ticks=2).view(observer="gray")
     assert isinstance(widget, PageWidget)
     assert widget.observer == 1
+
+
+# --- the playhead: the `tick` trait --------------------------------------------------------
+
+
+def test_the_tick_trait_starts_at_the_cells_tick_and_python_can_seek() -> None:
+    widget = PageWidget(e1(ticks=30))
+    assert widget.tick == widget.shown_tick == 30
+    synced: list[str | None] = []
+    widget.send_state = lambda key=None: synced.append(key)  # type: ignore[method-assign]
+    widget.tick = 12
+    assert synced == ["tick"], "a seek from Python travels to the views"
+    with pytest.raises(traitlets.TraitError, match="tick must be 0 or more"):
+        widget.tick = -1
+    assert widget.tick == 12
+    assert widget.png() == PageWidget(e1(ticks=30)).png(), "the static figure is the cell's"
+
+
+def test_the_tick_trait_is_one_number_however_long_it_plays() -> None:
+    played, jumped = PageWidget(e1(ticks=30)), PageWidget(e1(ticks=30))
+    for tick in range(1, 501):
+        played.tick = tick % 31  # what the browser writes while playing, over and over
+    jumped.tick = 500 % 31
+    state, other = played.get_state(), jumped.get_state()
+    assert state["tick"] == other["tick"] == 4
+    own = {"layout"}  # each widget's own layout model
+    assert {key: value for key, value in state.items() if key not in own} == {
+        key: value for key, value in other.items() if key not in own
+    }, "nothing of the playing is kept (a saved notebook's widget state does not grow)"
+
+
+@needs_dynamics
+def test_a_recomputation_moves_the_tick_to_the_new_runs_end(sent) -> None:
+    project = Project()
+    project.run(E7, ticks=100)
+    widget = PageWidget(project)
+    widget.tick = 40
+    tell(widget, sent, {"type": "initial", "turtle": "a", "velocity": [1.0, 2.0]})
+    assert widget.tick == widget.shown_tick == 100
+    assert widget.controls[3]["values"]["a"] == 2.0, "the vy input shows the new value"
