@@ -32,6 +32,7 @@ export const TRAITS = [
   "pages",
   "width",
   "height",
+  "fit",
   "speed",
   "observer_choice",
   "observer_turtles",
@@ -67,6 +68,7 @@ export class PageView {
     this.tickWritten = -Infinity; // when this view last wrote the `tick` trait
     this.writingTick = false; // the change of `tick` being handled is this view's own
     this.seekTarget = null; // a tick asked for (Python's seek) beyond what a live view holds
+    this.fitPending = Boolean(model.get("fit")); // open scaled to what is drawn
     this.lastFrame = null;
     this.frameIntervals = [];
     this.dirty = true;
@@ -198,6 +200,7 @@ export class PageView {
       this.player.setRecording(null);
       this.playing = false;
       this.seekTarget = null;
+      this.fitPending = Boolean(this.model.get("fit"));
       this._loadSnapshot();
     });
     this._on("change:controls", () => this.controls.render(this.model.get("controls")));
@@ -451,6 +454,10 @@ export class PageView {
       this.dirty = false;
       const tick = Math.floor(this.tick);
       if (recording !== this.player.recording && !recording.empty) this.player.setRecording(recording);
+      if (this.fitPending && !recording.empty) {
+        this.fitPending = false;
+        this.act("fit");
+      }
       this.player.draw(tick);
       this._showState(tick, store);
     }

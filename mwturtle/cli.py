@@ -16,12 +16,10 @@ from . import __version__
 from .errors import LogoError
 from .project import Project
 from .views.animation import FORMATS, render_animation
-from .views.png import render_png
+from .views.png import SIZE_WANTED, picture_size, render_png
 from .views.svg import render_svg
 
 ANIMATIONS = tuple(FORMATS)  # the --gif, --webp, --apng options
-# The largest side of a picture, in pixels: 8192 by 8192 is already a 256 MB image to draw.
-LARGEST_SIDE = 8192
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -45,17 +43,6 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--fit", action="store_true", help="scale the picture to what is drawn")
     run.add_argument("--size", default="640x480", help="picture size in pixels, WxH")
     return parser
-
-
-def _picture_size(text: str) -> tuple[int, int] | None:
-    """Gives the picture size `WxH` asks for, or None if it is not one we can draw."""
-    try:
-        width, height = (int(part) for part in text.lower().split("x"))
-    except ValueError:
-        return None
-    if not (1 <= width <= LARGEST_SIDE and 1 <= height <= LARGEST_SIDE):
-        return None
-    return width, height
 
 
 def _read_program(path: Path) -> str:
@@ -86,11 +73,9 @@ def main(argv: list[str] | None = None) -> int:
     read. Every failure is one line on stderr, never a traceback."""
     parser = _parser()
     arguments = parser.parse_args(argv)
-    size = _picture_size(arguments.size)
+    size = picture_size(arguments.size)
     if size is None:
-        parser.error(
-            f"--size wants WxH, each from 1 to {LARGEST_SIDE}, like 640x480, not {arguments.size}"
-        )
+        parser.error(f"{SIZE_WANTED}, not {arguments.size}")
     try:
         return _run(arguments, *size)
     except CommandError as error:

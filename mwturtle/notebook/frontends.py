@@ -101,13 +101,38 @@ class DisplayOptions:
 options = DisplayOptions()
 
 
+def tick_to_show(recording: Any, tick: int | None) -> int:
+    """Give the tick a picture shows: `tick`, or the last one; a tick the recording does not
+    hold is a ValueError (the magic's `--tick`)."""
+    if tick is None:
+        return int(recording.last_tick)
+    if not recording.horizon <= tick <= recording.last_tick:
+        raise ValueError(
+            f"there is no tick {tick} to show: the page's recording holds ticks "
+            f"{recording.horizon} to {recording.last_tick}"
+        )
+    return tick
+
+
 class StaticPage:
-    """A page shown without the widget: its PNG at the last tick and its summary.
+    """A page shown without the widget: its PNG and its summary.
 
-    Displayed where the widget cannot be made; `hint` says why and what to install."""
+    Displayed with `--no-widget`, and where the widget cannot be made (then `hint` says why
+    and what to install). The options are the widget's: size, fit, the tick shown."""
 
-    def __init__(self, page: Any, observer: str | None, hint: str) -> None:
+    def __init__(
+        self,
+        page: Any,
+        observer: str | None,
+        hint: str | None = None,
+        *,
+        width: int = 640,
+        height: int = 480,
+        fit: bool = False,
+        tick: int | None = None,
+    ) -> None:
         recording = page.recording
+        shown = tick_to_show(recording, tick)
         if observer is None:
             index = recording.observer_at()
         elif observer.lower() == "page":
@@ -117,15 +142,13 @@ class StaticPage:
         else:
             raise ValueError(f"there is no turtle named {observer} to look from")
         name = None if index is None else recording.turtle_names[index]
-        self.png = render_png(recording, None, index)
-        self.summary = page_summary(page, name)
+        self.png = render_png(recording, shown, index, width=width, height=height, fit=fit)
+        self.summary = page_summary(page, name, shown)
         self.hint = hint
 
     def _repr_mimebundle_(self, **_kwargs: Any) -> dict[str, str]:
-        return {
-            "image/png": base64.b64encode(self.png).decode("ascii"),
-            "text/plain": f"{self.summary}\n({self.hint})",
-        }
+        text = self.summary if self.hint is None else f"{self.summary}\n({self.hint})"
+        return {"image/png": base64.b64encode(self.png).decode("ascii"), "text/plain": text}
 
 
 def widget_missing_hint(error: ImportError) -> str:
@@ -137,13 +160,16 @@ def widget_missing_hint(error: ImportError) -> str:
     )
 
 
-def show_static(page: Any, observer: str | None, error: ImportError) -> None:
-    """Show a page without its widget: the hint on stderr (every front end shows it), then
-    the PNG (see `StaticPage`)."""
+def show_static(
+    page: Any, observer: str | None, error: ImportError | None = None, **view: Any
+) -> None:
+    """Show a page without its widget (see `StaticPage`; `view`: its options). Where the
+    widget is missing (`error`), first the hint on stderr (every front end shows it)."""
     from IPython.display import display  # noqa: PLC0415 - only in a kernel
 
-    hint = widget_missing_hint(error)
-    static = StaticPage(page, observer, hint)  # a bad observer raises before anything shows
-    sys.stderr.write(hint + "\n")
-    sys.stderr.flush()
+    hint = None if error is None else widget_missing_hint(error)
+    static = StaticPage(page, observer, hint, **view)  # a bad option raises before it shows
+    if hint is not None:
+        sys.stderr.write(hint + "\n")
+        sys.stderr.flush()
     display(static)

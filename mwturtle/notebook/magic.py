@@ -1,9 +1,11 @@
 """The `%%logo` cell magic and the `%logo` line magic.
 
-    %%logo [--ticks N] [--reset] [--page NAME] [--project NAME] [--observer NAME] [--quiet]
+    %%logo [--ticks N] [--reset] [--page NAME] [--project NAME] [--quiet]
+           [--observer NAME] [--fit] [--size WxH] [--tick N] [--no-widget] [--help]
 
 runs the cell as Logo in the kernel's project (the default one persists across cells), then
-N ticks, then shows the page widget (not with `--quiet`). A Logo error shows as a short
+N ticks, then shows the page widget (not with `--quiet`; only its PNG with `--no-widget`); the
+view options say how (`%%logo --help` lists them all, `HELP`). A Logo error shows as a short
 message: the line of the cell, a caret under the column, the procedure; no Python traceback.
 A kernel interrupt stops the cell ("Stopped!") and leaves the project usable.
 
@@ -26,10 +28,13 @@ from IPython.display import display
 
 from ..errors import LogoError
 from ..project import Project
+from ..views.png import SIZE_WANTED, picture_size
 from .frontends import show_static
 from .lifecycle import watch_cells
 
 DEFAULT_PROJECT = "default"
+LINE_MAGIC = """The line magic takes the same options: %logo stop (every process of the project),
+%logo reset (a new project), %logo view (show the page), or %logo <a line of Logo>."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -40,14 +45,49 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> _Parser:
-    parser = _Parser(prog="%%logo", add_help=False)
-    parser.add_argument("--ticks", type=int, default=0, help="ticks to run after the cell")
-    parser.add_argument("--reset", action="store_true", help="start the project afresh")
-    parser.add_argument("--page", help="run on this page (made if missing)")
-    parser.add_argument("--project", default=DEFAULT_PROJECT, help="which project")
-    parser.add_argument("--observer", help="show the page from this turtle ('page': the page)")
-    parser.add_argument("--quiet", action="store_true", help="show no widget")
+    parser = _Parser(
+        prog="%%logo",
+        add_help=False,
+        description="Run the cell as Logo in the kernel's project, then show the page.",
+        epilog=LINE_MAGIC,
+    )
+    run = parser.add_argument_group("running")
+    run.add_argument(
+        "--ticks", type=int, default=0, metavar="N", help="ticks to run after the cell"
+    )
+    run.add_argument("--reset", action="store_true", help="start the project afresh")
+    run.add_argument("--page", metavar="NAME", help="run on this page (made if missing)")
+    run.add_argument(
+        "--project", default=DEFAULT_PROJECT, metavar="NAME", help="the kernel's project to use"
+    )
+    run.add_argument("--quiet", action="store_true", help="show nothing after the cell")
+    view = parser.add_argument_group("the view")
+    view.add_argument(
+        "--observer", metavar="NAME", help="show the page from this turtle ('page': the page)"
+    )
+    view.add_argument("--fit", action="store_true", help="scale the view to all that was drawn")
+    view.add_argument("--size", metavar="WxH", help="the view's size in pixels (default 640x480)")
+    view.add_argument(
+        "--tick", type=int, metavar="N", help="show tick N (default: the last; play goes on)"
+    )
+    view.add_argument("--no-widget", action="store_true", help="show the picture only (a PNG)")
+    parser.add_argument("-h", "--help", action="store_true", help="show this help, run nothing")
     return parser
+
+
+HELP = _parser().format_help()
+
+
+def view_options(arguments: argparse.Namespace) -> dict[str, Any]:
+    """Give the widget's (and the static picture's) keyword arguments the options ask for;
+    a size it cannot draw is a UsageError."""
+    view: dict[str, Any] = {"fit": arguments.fit, "tick": arguments.tick}
+    if arguments.size is not None:
+        size = picture_size(arguments.size)
+        if size is None:
+            raise UsageError(f"%%logo: {SIZE_WANTED}, not {arguments.size}")
+        view["width"], view["height"] = size
+    return view
 
 
 def split_options(line: str) -> tuple[list[str], str]:
@@ -55,7 +95,7 @@ def split_options(line: str) -> tuple[list[str], str]:
     line magic's Logo, whose quotes are Logo's, not a shell's)."""
     options: list[str] = []
     rest = line.strip()
-    takes_value = {"--ticks", "--page", "--project", "--observer"}
+    takes_value = {"--ticks", "--page", "--project", "--observer", "--size", "--tick"}
     while rest.startswith("--"):
         word, _, rest = rest.partition(" ")
         rest = rest.lstrip()
@@ -114,6 +154,10 @@ class LogoMagics(Magics):
         """Run Logo: `%%logo [options]` for a cell, `%logo stop|reset|view|...` for a line."""
         words, rest = split_options(line)
         arguments = _parser().parse_args(words)
+        if arguments.help:
+            print(HELP, end="")
+            return
+        view_options(arguments)  # a bad view option is an error before anything runs
         if cell is None:
             self._line(arguments, rest)
             return
@@ -174,16 +218,18 @@ class LogoMagics(Magics):
         return ok
 
     def _show(self, workspace: _Workspace, arguments: argparse.Namespace) -> None:
+        view = view_options(arguments)
+        page = workspace.project.world.page
         try:
-            from .widget import PageWidget  # noqa: PLC0415 - ipywidgets only when shown
-        except ImportError as missing:  # no widget here: the PNG and a hint, not a traceback
+            if arguments.no_widget:
+                show_static(page, arguments.observer, **view)
+                return
             try:
-                show_static(workspace.project.world.page, arguments.observer, missing)
-            except ValueError as error:
-                raise UsageError(f"%%logo: {error}") from None
-            return
-        try:
-            widget = PageWidget(workspace.project, observer=arguments.observer)
+                from .widget import PageWidget  # noqa: PLC0415 - ipywidgets only when shown
+            except ImportError as missing:  # no widget here: the PNG and a hint, no traceback
+                show_static(page, arguments.observer, missing, **view)
+                return
+            widget = PageWidget(workspace.project, observer=arguments.observer, **view)
         except ValueError as error:
             raise UsageError(f"%%logo: {error}") from None
         display(widget)

@@ -30,10 +30,13 @@ def plain_name(name: str) -> str:
     return "".join(c if c.isprintable() else f"\\u{ord(c):04x}" for c in name)
 
 
-def page_summary(page: Any, observer: str | None = None) -> str:
+def page_summary(page: Any, observer: str | None = None, shown_tick: int | None = None) -> str:
     """Give the summary of a page: its name and tick, then one line per turtle with its
-    page position, heading, velocity and mass (hidden turtles say so)."""
+    page position, heading, velocity and mass (hidden turtles say so). `shown_tick`: the
+    picture shows an earlier tick (the magic's `--tick`)."""
     head = f"page {plain_name(page.name)}, tick {page.tick}"
+    if shown_tick is not None and shown_tick != page.tick:
+        head += f" (the picture: tick {shown_tick})"
     if observer:
         head += f", seen from {plain_name(observer)}"
     lines = [head]

@@ -34,7 +34,7 @@ from ..views.png import render_png
 from ..world.page import Page
 from .assets import js_bundle
 from .controls import page_controls
-from .frontends import options
+from .frontends import options, tick_to_show
 from .lifecycle import on_screen
 from .messages import (
     InitialChange,
@@ -95,9 +95,11 @@ class PageWidget(anywidget.AnyWidget):
     # The page shown, and the pages the page selector offers.
     page = traitlets.Unicode("").tag(sync=True)
     pages = traitlets.List(traitlets.Unicode()).tag(sync=True)
-    # The canvas size in CSS pixels.
+    # The canvas size in CSS pixels (the PNG's in pixels), and whether the view opens scaled
+    # to what is drawn (as the PNG's `fit`; the fit button does it again).
     width = traitlets.Int(640).tag(sync=True)
     height = traitlets.Int(480).tag(sync=True)
+    fit = traitlets.Bool(False).tag(sync=True)
     # Ticks per second while playing; 0 is as fast as possible.
     speed = traitlets.Float(60.0).tag(sync=True)
     # The observer: a position in `observer_turtles` (turtle numbers, -1 the page);
@@ -111,8 +113,9 @@ class PageWidget(anywidget.AnyWidget):
     controls = traitlets.List(traitlets.Dict()).tag(sync=True)
     # Changes when this widget's slider recomputed the run: the browser drops what it holds.
     generation = traitlets.Int(0).tag(sync=True)
-    # The cell's recording (Recording.to_bytes), the tick it ended at, and whether the
-    # page's processes were alive then (play at the end asks the kernel for more).
+    # The cell's recording (Recording.to_bytes), the tick it shows (where it ended, or the
+    # magic's `--tick`), and whether the page's processes were alive then (play at the end
+    # asks the kernel for more).
     snapshot = traitlets.Bytes(b"").tag(sync=True)
     shown_tick = traitlets.Int(0).tag(sync=True)
     live = traitlets.Bool(False).tag(sync=True)
@@ -133,6 +136,8 @@ class PageWidget(anywidget.AnyWidget):
         width: int = 640,
         height: int = 480,
         speed: float = 60.0,
+        fit: bool = False,
+        tick: int | None = None,
     ) -> None:
         page_name = page or project.world.page.name
         if page_name not in project.world.pages:
@@ -147,6 +152,8 @@ class PageWidget(anywidget.AnyWidget):
             wanted = shown.turtles[observer.lower()].index
         else:
             raise ValueError(f"there is no turtle named {observer} to look from")
+        tick_to_show(shown.recording, tick)  # a tick it does not hold is a ValueError
+        self._asked_tick = tick
         self.project = project
         self.link: ProjectLink = link_for(project)
         super().__init__(
@@ -154,6 +161,7 @@ class PageWidget(anywidget.AnyWidget):
             pages=list(project.world.pages),
             width=width,
             height=height,
+            fit=fit,
             speed=speed,
             observer_choice=numbers.index(wanted) if wanted in numbers else 0,
             observer_turtles=numbers,
@@ -169,10 +177,14 @@ class PageWidget(anywidget.AnyWidget):
 
     def _snapshot_traits(self, shown: Page) -> dict[str, Any]:
         """Give the traits that hold what the page is now, for the view."""
+        recording = shown.recording
+        at = recording.last_tick
+        if self._asked_tick is not None:  # within what a recomputed run holds
+            at = max(recording.horizon, min(self._asked_tick, at))
         return {
-            "snapshot": shown.recording.to_bytes(0),
-            "shown_tick": shown.recording.last_tick,
-            "tick": shown.recording.last_tick,
+            "snapshot": recording.to_bytes(0),
+            "shown_tick": at,
+            "tick": at,
             "live": shown.scheduler.alive,
             "initial": self._initial_values(shown),
             "generation": self.link.generation,
@@ -182,14 +194,15 @@ class PageWidget(anywidget.AnyWidget):
         """Hold what the page is now for Python: its world, summary and recording."""
         self._world = self.project.world
         self._recording: Recording | None = None
-        self._summary = page_summary(shown, self._name_of(self.observer, shown))
+        observer = self._name_of(self.observer, shown)
+        self._summary = page_summary(shown, observer, self.shown_tick)
 
     def _take_snapshot(self, shown: Page) -> None:
         """Hold what the page is now (after a recomputation): the view's data and ours."""
-        self._keep(shown)
         with self.hold_sync():
             for name, value in self._snapshot_traits(shown).items():
                 setattr(self, name, value)
+        self._keep(shown)
 
     @traitlets.observe("observer_labels", "observer_inline", "initial")
     def _make_controls(self, _change: Any = None) -> None:
@@ -237,8 +250,16 @@ class PageWidget(anywidget.AnyWidget):
         return self._summary
 
     def png(self) -> bytes:
-        """Give a PNG of the page as its cell left it, from the observer chosen now."""
-        return render_png(self.recording, None, self.observer, width=self.width, height=self.height)
+        """Give a PNG of the page as its cell left it (at `shown_tick`), from the observer
+        chosen now."""
+        return render_png(
+            self.recording,
+            self.shown_tick,
+            self.observer,
+            width=self.width,
+            height=self.height,
+            fit=self.fit,
+        )
 
     def __repr__(self) -> str:
         first = self._summary.splitlines()[0]

@@ -27,6 +27,21 @@ SUPERSAMPLE = 4
 MAX_SUPERSAMPLED_PIXELS = 40_000_000  # a big export draws at a smaller factor instead
 ROUND_JOINS_FROM = 2.0  # output pixels: thinner lines need no round joins or caps
 ZLIB_RLE = 3  # zlib.Z_RLE, as Pillow's `compress_type`
+# The largest side of a picture, in pixels: 8192 by 8192 is already a 256 MB image to draw.
+LARGEST_SIDE = 8192
+SIZE_WANTED = f"--size wants WxH, each from 1 to {LARGEST_SIDE}, like 640x480"
+
+
+def picture_size(text: str) -> tuple[int, int] | None:
+    """Give the picture size `WxH` asks for, or None if it is not one we can draw (the
+    command line's and the magic's `--size`)."""
+    try:
+        width, height = (int(part) for part in text.lower().split("x"))
+    except ValueError:
+        return None
+    if not (1 <= width <= LARGEST_SIDE and 1 <= height <= LARGEST_SIDE):
+        return None
+    return width, height
 
 
 def supersample_factor(width: int, height: int, wanted: int = SUPERSAMPLE) -> int:

@@ -132,6 +132,7 @@ export const DEFAULT_TRAITS = {
   pages: ["page1"],
   width: 320,
   height: 240,
+  fit: false,
   speed: 60,
   observer_choice: 0,
   observer_turtles: [-1, 0, 1],

@@ -338,3 +338,16 @@ test("a view opens at the tick trait, never past its cell's tick", () => {
   assert.equal(later.model.get("tick"), 10);
   assert.equal(requests(later.model).length, 0);
 });
+
+test("a figure asked to fit opens scaled to what is drawn, once", () => {
+  const { window, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10, fit: true });
+  window.frame();
+  const fitted = view.player.fittedViewport(10);
+  assert.deepEqual(view.player.userViewport, fitted);
+  view.act("page-view");
+  window.frame();
+  assert.equal(view.player.userViewport, null, "the page button still shows the whole page");
+  const { window: other, view: plain } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10 });
+  other.frame();
+  assert.equal(plain.player.userViewport, null);
+});
