@@ -15,8 +15,7 @@
 //
 // The kernel declares the observer selector and the sliders as data (the `controls` trait,
 // rendered by controls.js). The playhead is the `tick` trait: written at most every 100 ms
-// while playing and exactly when play stops, a step, a reset or the timeline moves it; a
-// change from elsewhere (Python's seek) moves it here.
+// while playing, exactly when it stops or jumps; a change from elsewhere (Python) seeks.
 
 import { base64ToBytes, decodeChunk } from "./decode.js";
 import { Controls } from "./controls.js";
@@ -167,15 +166,12 @@ export class PageView {
     if (!Number.isInteger(wanted) || wanted === Math.floor(this.tick)) return;
     const store = this.store();
     const last = store.recording.empty ? 0 : store.recording.lastTick;
-    if (wanted > last && store.live) {
-      this.seekTarget = wanted;
-      this.request(last, wanted - last);
-    } else {
-      this.seekTarget = null;
-    }
+    this.seekTarget = wanted > last && store.live ? wanted : null;
+    if (this.seekTarget !== null) this.request(last, wanted - last);
     this.seek(wanted);
   }
 
+  /** The clock of the throttle and of request retries, in ms. */
   now() {
     return this.window.performance ? this.window.performance.now() : Date.now();
   }
@@ -350,7 +346,7 @@ export class PageView {
   request(fromTick, advance = 0) {
     const page = this.model.get("page");
     const store = this.store(page);
-    const now = this.window.performance ? this.window.performance.now() : Date.now();
+    const now = this.now();
     if (store.pending && now - store.pendingSince < REQUEST_RETRY_MS && !(fromTick === 0 && store.recording.empty)) return;
     store.pending = true;
     store.pendingSince = now;
