@@ -143,7 +143,7 @@ class StaticPage:
             raise ValueError(f"there is no turtle named {observer} to look from")
         name = None if index is None else recording.turtle_names[index]
         self.png = render_png(recording, shown, index, width=width, height=height, fit=fit)
-        self.summary = page_summary(page, name, shown)
+        self.summary = page_summary(page, name, None if tick is None else shown)
         self.hint = hint
 
     def _repr_mimebundle_(self, **_kwargs: Any) -> dict[str, str]:

@@ -195,7 +195,8 @@ class PageWidget(anywidget.AnyWidget):
         self._world = self.project.world
         self._recording: Recording | None = None
         observer = self._name_of(self.observer, shown)
-        self._summary = page_summary(shown, observer, self.shown_tick)
+        asked = None if self._asked_tick is None else self.shown_tick  # --tick's, if any
+        self._summary = page_summary(shown, observer, asked)
 
     def _take_snapshot(self, shown: Page) -> None:
         """Hold what the page is now (after a recomputation): the view's data and ours."""
