@@ -1,6 +1,8 @@
 """The page widget: one anywidget (`js/widget.js` is its front end) that draws a page's
 recording in the browser, with its own controls: play, timeline, zoom, the observer, and
-the initial velocity and mass of a turtle.
+the initial velocity and mass of a turtle. The observer selector and the initial values are
+declared as data (`controls`, built by `notebook/controls.py`); the playhead is the `tick`
+trait, which the browser writes and Python may set to seek.
 
 **A cell's figure is its own.** A widget is made when a cell ends and keeps what the page
 was then: its recording up to that tick (`snapshot`, bytes), the tick (`shown_tick`), the
@@ -19,6 +21,7 @@ from __future__ import annotations
 
 import base64
 import html
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -30,10 +33,12 @@ from ..recording import Recording
 from ..views.png import render_png
 from ..world.page import Page
 from .assets import js_bundle
-from .frontends import options
+from .controls import page_controls
+from .frontends import options, tick_to_show
 from .lifecycle import on_screen
 from .messages import (
     InitialChange,
+    Message,
     MessageError,
     ProjectLink,
     Request,
@@ -81,34 +86,46 @@ def static_bundle(png: bytes, summary: str, width: int, height: int) -> dict[str
 
 
 class PageWidget(anywidget.AnyWidget):
-    """A page of a project as a cell left it, played in the browser. The traits are view
-    state the browser reads (`js/widget.js` lists the same names in TRAITS)."""
+    """A page of a project as a cell left it, played in the browser. The synced traits are
+    view state the browser reads (`js/widget.js` lists the same names in TRAITS); the others
+    are Python's, and the `controls` the browser draws are made from them."""
 
     _esm = js_bundle()
 
     # The page shown, and the pages the page selector offers.
     page = traitlets.Unicode("").tag(sync=True)
     pages = traitlets.List(traitlets.Unicode()).tag(sync=True)
-    # The canvas size in CSS pixels.
+    # The canvas size in CSS pixels (the PNG's in pixels), and whether the view opens scaled
+    # to what is drawn (as the PNG's `fit`; the fit button does it again).
     width = traitlets.Int(640).tag(sync=True)
     height = traitlets.Int(480).tag(sync=True)
+    fit = traitlets.Bool(False).tag(sync=True)
     # Ticks per second while playing; 0 is as fast as possible.
     speed = traitlets.Float(60.0).tag(sync=True)
     # The observer: a position in `observer_turtles` (turtle numbers, -1 the page);
-    # `observer_labels` names them. The selector is the view's own (`observer_inline`).
+    # `observer_labels` names them. The selector is a control (when `observer_inline`).
     observer_choice = traitlets.Int(0, allow_none=True).tag(sync=True)
     observer_turtles = traitlets.List(traitlets.Int(), [-1]).tag(sync=True)
-    observer_labels = traitlets.List(traitlets.Unicode(), [PAGE_LABEL]).tag(sync=True)
-    observer_inline = traitlets.Bool(True).tag(sync=True)
+    observer_labels = traitlets.List(traitlets.Unicode(), [PAGE_LABEL])
+    observer_inline = traitlets.Bool(True)
+    # The controls the browser draws besides its own (notebook/controls.py): made from
+    # `observer_labels`, `observer_inline` and `initial` whenever they change.
+    controls = traitlets.List(traitlets.Dict()).tag(sync=True)
     # Changes when this widget's slider recomputed the run: the browser drops what it holds.
     generation = traitlets.Int(0).tag(sync=True)
-    # The cell's recording (Recording.to_bytes), the tick it ended at, and whether the
-    # page's processes were alive then (play at the end asks the kernel for more).
+    # The cell's recording (Recording.to_bytes), the tick it shows (where it ended, or the
+    # magic's `--tick`), and whether the page's processes were alive then (play at the end
+    # asks the kernel for more).
     snapshot = traitlets.Bytes(b"").tag(sync=True)
     shown_tick = traitlets.Int(0).tag(sync=True)
     live = traitlets.Bool(False).tag(sync=True)
+    # The playhead: the tick the views show. The browser writes it at most every 100 ms
+    # while playing and exactly when play stops, a step, a reset or the timeline moves it;
+    # set from Python, it moves the views there (a live view asks the kernel for the ticks).
+    # It is one number: a saved notebook's widget state does not grow as it plays.
+    tick = traitlets.Int(0).tag(sync=True)
     # The sliders: each turtle's velocity and mass at the clock's zero ({} hides them).
-    initial = traitlets.Dict().tag(sync=True)
+    initial = traitlets.Dict()
 
     def __init__(
         self,
@@ -119,6 +136,8 @@ class PageWidget(anywidget.AnyWidget):
         width: int = 640,
         height: int = 480,
         speed: float = 60.0,
+        fit: bool = False,
+        tick: int | None = None,
     ) -> None:
         page_name = page or project.world.page.name
         if page_name not in project.world.pages:
@@ -133,6 +152,8 @@ class PageWidget(anywidget.AnyWidget):
             wanted = shown.turtles[observer.lower()].index
         else:
             raise ValueError(f"there is no turtle named {observer} to look from")
+        tick_to_show(shown.recording, tick)  # a tick it does not hold is a ValueError
+        self._asked_tick = tick
         self.project = project
         self.link: ProjectLink = link_for(project)
         super().__init__(
@@ -140,12 +161,14 @@ class PageWidget(anywidget.AnyWidget):
             pages=list(project.world.pages),
             width=width,
             height=height,
+            fit=fit,
             speed=speed,
             observer_choice=numbers.index(wanted) if wanted in numbers else 0,
             observer_turtles=numbers,
             observer_labels=labels,
             **self._snapshot_traits(shown),  # so the widget opens with all it shows
         )
+        self._make_controls()
         self._views = 0
         self._keep(shown)
         self.sent_messages = 0  # chunks sent, for the tests
@@ -154,9 +177,14 @@ class PageWidget(anywidget.AnyWidget):
 
     def _snapshot_traits(self, shown: Page) -> dict[str, Any]:
         """Give the traits that hold what the page is now, for the view."""
+        recording = shown.recording
+        at = recording.last_tick
+        if self._asked_tick is not None:  # within what a recomputed run holds
+            at = max(recording.horizon, min(self._asked_tick, at))
         return {
-            "snapshot": shown.recording.to_bytes(0),
-            "shown_tick": shown.recording.last_tick,
+            "snapshot": recording.to_bytes(0),
+            "shown_tick": at,
+            "tick": at,
             "live": shown.scheduler.alive,
             "initial": self._initial_values(shown),
             "generation": self.link.generation,
@@ -166,14 +194,26 @@ class PageWidget(anywidget.AnyWidget):
         """Hold what the page is now for Python: its world, summary and recording."""
         self._world = self.project.world
         self._recording: Recording | None = None
-        self._summary = page_summary(shown, self._name_of(self.observer, shown))
+        observer = self._name_of(self.observer, shown)
+        asked = None if self._asked_tick is None else self.shown_tick  # --tick's, if any
+        self._summary = page_summary(shown, observer, asked)
 
     def _take_snapshot(self, shown: Page) -> None:
         """Hold what the page is now (after a recomputation): the view's data and ours."""
-        self._keep(shown)
         with self.hold_sync():
             for name, value in self._snapshot_traits(shown).items():
                 setattr(self, name, value)
+        self._keep(shown)
+
+    @traitlets.observe("observer_labels", "observer_inline", "initial")
+    def _make_controls(self, _change: Any = None) -> None:
+        self.controls = page_controls(self.observer_labels, self.observer_inline, self.initial)
+
+    @traitlets.validate("tick")
+    def _tick_from_0(self, proposal: Any) -> int:
+        if proposal["value"] < 0:
+            raise traitlets.TraitError(f"tick must be 0 or more, not {proposal['value']}")
+        return int(proposal["value"])
 
     def _initial_values(self, shown: Page) -> dict[str, dict[str, Any]]:
         if shown is not self.project.world.page:
@@ -211,8 +251,16 @@ class PageWidget(anywidget.AnyWidget):
         return self._summary
 
     def png(self) -> bytes:
-        """Give a PNG of the page as its cell left it, from the observer chosen now."""
-        return render_png(self.recording, None, self.observer, width=self.width, height=self.height)
+        """Give a PNG of the page as its cell left it (at `shown_tick`), from the observer
+        chosen now."""
+        return render_png(
+            self.recording,
+            self.shown_tick,
+            self.observer,
+            width=self.width,
+            height=self.height,
+            fit=self.fit,
+        )
 
     def __repr__(self) -> str:
         first = self._summary.splitlines()[0]
@@ -252,19 +300,19 @@ class PageWidget(anywidget.AnyWidget):
 
     # --- the browser's messages ----------------------------------------------------------
 
+    def handlers(self) -> dict[str, Callable[[Any], None]]:
+        """What the widget does with each type of message from the browser (the keys are
+        those of `messages.PARSERS`; a test checks both and what the browser sends)."""
+        return {"request": self._answer, "initial": self._recompute, "view": self._count_view}
+
     def _on_message(self, _widget: Any, content: Any, _buffers: list[bytes]) -> None:
         """Answer every message: a chunk, or an error the view shows (never silence)."""
         about = content.get("type") if isinstance(content, dict) else None
         page = self.page
         try:
-            message = parse(content, self.page)
-            if isinstance(message, ViewChange):
-                self._count_view(message.opened)
-            elif isinstance(message, InitialChange):
-                self._recompute(message)
-            else:
-                page = message.page
-                self._answer(message)
+            message: Message = parse(content, self.page)
+            page = getattr(message, "page", page)
+            self.handlers()[content["type"]](message)  # parse checked the type
         except MessageError as error:
             self.send(error_message(str(error), page, about))
         except Exception as error:  # the view waits for an answer: a failure is one too
@@ -302,8 +350,9 @@ class PageWidget(anywidget.AnyWidget):
         self.send(content, buffers)
         self.sent_messages += 1
 
-    def _count_view(self, opened: bool) -> None:
+    def _count_view(self, change: ViewChange) -> None:
         """Close the widget when the browser took its last view away (output cleared)."""
+        opened = change.opened
         self._views = self._views + 1 if opened else max(0, self._views - 1)
         if not opened and self._views == 0:
             self.close()

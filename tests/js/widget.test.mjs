@@ -1,7 +1,8 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import widget, { PageView, TRAITS, statusText } from "../../js/widget.js";
-import { FakeModel, DEFAULT_TRAITS, fakeWindow, walkChunk } from "./helpers.mjs";
+import widget, { PageView, TRAITS } from "../../js/widget.js";
+import { statusText } from "../../js/toolbar.js";
+import { FakeModel, DEFAULT_TRAITS, fakeWindow, initialSpecs, observerSpec, walkChunk } from "./helpers.mjs";
 
 function mount(traits = {}) {
   const { window, el } = fakeWindow();
@@ -113,7 +114,7 @@ test("a recomputation drops everything; chunks of older generations are ignored"
 });
 
 test("a view starts from its cell's snapshot, at the cell's tick, asking nothing", () => {
-  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 6, live: true });
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 6, tick: 6, live: true });
   window.frame();
   assert.equal(requests(model).length, 0, "the snapshot is all it needs");
   assert.equal(view.tick, 6);
@@ -141,22 +142,56 @@ test("an error answer ends the wait and shows in the status line", () => {
   assert.match(view.status.textContent, /kernel: there is no page named page1/);
 });
 
-test("the turtle's initial values: shown from the trait, a change asks for a recomputation", () => {
+test("the turtle's initial values: controls from their specs, a change asks for a recomputation", () => {
   const initial = { a: { velocity: [1, 2], mass: 1 }, b: { velocity: [0, 0.5], mass: 3 } };
-  const { model, view } = mount({ snapshot: new DataView(walkChunk(5)), initial });
-  assert.equal(view.initialControls.style.display, "flex");
-  assert.equal(view.initialInputs.vy.value, "2");
-  view.turtleSelect.value = "b";
-  view.turtleSelect.dispatch("change");
-  assert.equal(view.initialInputs.mass.value, "3");
-  view.initialInputs.vy.value = "4";
-  view.initialInputs.vy.dispatch("change");
+  const { model, view } = mount({ snapshot: new DataView(walkChunk(5)), controls: initialSpecs(initial) });
+  const row = view.controls.holder("initial");
+  assert.equal(row.style.display, "flex");
+  const input = (name) => view.controls.input(name);
+  assert.equal(input("vy").value, "2");
+  assert.equal(input("vx").getAttribute("step"), "0.01");
+  assert.equal(input("mass").getAttribute("step"), "0.1");
+  input("turtle").value = "1"; // the option's index: b
+  input("turtle").dispatch("change");
+  assert.equal(input("mass").value, "3");
+  assert.equal(input("vy").value, "0.5");
+  input("vy").value = "4";
+  input("vy").dispatch("change");
   assert.deepEqual(model.sent.at(-1), { type: "initial", turtle: "b", velocity: [0, 4] });
-  view.initialInputs.mass.value = "2";
-  view.initialInputs.mass.dispatch("change");
+  assert.equal(view.store().pending, true, "the view waits for the recomputation");
+  input("mass").value = "2";
+  input("mass").dispatch("change");
   assert.deepEqual(model.sent.at(-1), { type: "initial", turtle: "b", mass: 2 });
-  const { view: plain } = mount();
-  assert.equal(plain.initialControls.style.display, "none", "no sliders without initial values");
+  const sent = model.sent.length;
+  input("mass").value = "";
+  input("mass").dispatch("change");
+  assert.equal(model.sent.length, sent, "an empty field sends nothing");
+  // The kernel recomputed: new specs; the same elements, the turtle chosen stays chosen.
+  const element = input("vy");
+  model.set("controls", initialSpecs({ a: initial.a, b: { velocity: [0, 4], mass: 2 } }));
+  assert.equal(input("vy"), element, "a re-render keeps the element (and its focus)");
+  assert.equal(input("turtle").value, "1");
+  assert.equal(input("vy").value, "4");
+  model.set("controls", []);
+  assert.equal(row.style.display, "none", "no sliders without initial values");
+  assert.equal(input("vy"), null);
+});
+
+test("the observer selector is a control bound to the observer_choice trait", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(5)), controls: [observerSpec(["page", "a", "b"])] });
+  const select = view.observerSelect;
+  assert.equal(select.getAttribute("data-control"), "observer");
+  assert.deepEqual(select.children.map((option) => option.textContent), ["page", "a", "b"]);
+  assert.equal(select.parent.parent, view.playButton.parent, "in the player's own row");
+  select.value = "2";
+  select.dispatch("change");
+  assert.equal(model.get("observer_choice"), 2);
+  assert.equal(model.saved, 1);
+  window.frame();
+  assert.equal(view.player.observer, 1);
+  model.set("observer_choice", 1); // from Python
+  assert.equal(select.value, "1");
+  assert.equal(view.player.observer, 0);
 });
 
 test("the view tells the kernel when it is made and taken away", () => {
@@ -211,4 +246,108 @@ test("the status line", () => {
   assert.equal(statusText({ tick: 3, lastTick: 9, live: true, pending: false, errors: [], empty: false }), "tick 3 / 9 · live");
   assert.equal(statusText({ empty: true, pending: true }), "loading…");
   assert.equal(statusText({ empty: true, pending: false, problem: "gone" }), "kernel: gone");
+});
+
+// --- the playhead as the `tick` trait ------------------------------------------------------
+
+/** Record every write of the `tick` trait: [clock, value]. */
+function tickWrites(model, window) {
+  const writes = [];
+  const save = model.save_changes.bind(model);
+  model.save_changes = () => {
+    writes.push([window.time, model.get("tick")]);
+    save();
+  };
+  return writes;
+}
+
+test("while playing, the tick trait follows the playhead at most every 100 ms", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(200)), shown_tick: 0, tick: 0 });
+  const writes = tickWrites(model, window);
+  view.act("play");
+  for (let elapsed = 0; elapsed < 1000; elapsed += 16) {
+    window.frame(16);
+    assert.equal(model.get("tick") <= Math.floor(view.tick), true);
+  }
+  assert.ok(view.tick > 50 && view.tick < 70, `tick ${view.tick}`);
+  assert.ok(writes.length >= 8 && writes.length <= 11, `${writes.length} writes in 1 s`);
+  for (let index = 1; index < writes.length; index += 1) {
+    assert.ok(writes[index][0] - writes[index - 1][0] >= 100, "at most every 100 ms");
+    assert.ok(writes[index][1] > writes[index - 1][1], "forward");
+  }
+  window.frame(16);
+  view.act("play"); // pause, within 100 ms of the last write
+  assert.equal(model.get("tick"), Math.floor(view.tick), "exactly where it stopped");
+  const count = writes.length;
+  for (let index = 0; index < 10; index += 1) window.frame(16);
+  assert.equal(writes.length, count, "paused: nothing more is written");
+});
+
+test("step, reset, the timeline and the end of the run write the tick exactly", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10 });
+  const writes = tickWrites(model, window);
+  view.act("reset");
+  assert.equal(model.get("tick"), 0);
+  view.act("step");
+  assert.equal(model.get("tick"), 1);
+  view.timeline.value = "7";
+  view.timeline.dispatch("input");
+  assert.equal(model.get("tick"), 7);
+  view.act("play");
+  for (let index = 0; index < 30; index += 1) window.frame(16);
+  assert.equal(view.playing, false);
+  assert.equal(model.get("tick"), 10, "the end of the run");
+  assert.deepEqual(writes.map(([, tick]) => tick).slice(0, 3), [0, 1, 7]);
+  assert.equal(writes.at(-1)[1], 10);
+});
+
+test("Python sets the tick: the view seeks there, and writes back only a tick it clamped", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10 });
+  const writes = tickWrites(model, window);
+  model.set("tick", 4);
+  window.frame();
+  assert.equal(view.tick, 4);
+  assert.equal(view.player.lastDrawn.tick, 4);
+  assert.deepEqual(writes, [], "the view's own tick is the trait's: nothing written back");
+  model.set("tick", 50);
+  assert.equal(view.tick, 10, "a finished run ends at 10");
+  assert.equal(model.get("tick"), 10, "... and the trait says so");
+  assert.equal(requests(model).length, 0);
+});
+
+test("a seek past what a live view holds asks the kernel for the ticks up to it", () => {
+  const { window, model, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10, live: true });
+  model.set("tick", 80);
+  assert.deepEqual(model.sent.at(-1), { type: "request", page: "page1", from_tick: 10, generation: 0, advance: 70 });
+  assert.equal(model.get("tick"), 80, "the trait waits for the ticks");
+  model.emit("msg:custom", ...chunkReply(0, 10, true, walkChunk(40, { tickFrom: 10 })));
+  assert.deepEqual(model.sent.at(-1), { type: "request", page: "page1", from_tick: 40, generation: 0, advance: 40 });
+  model.emit("msg:custom", ...chunkReply(0, 40, true, walkChunk(90, { tickFrom: 40 })));
+  window.frame();
+  assert.equal(view.tick, 80);
+  assert.equal(view.player.lastDrawn.tick, 80);
+  assert.equal(model.get("tick"), 80);
+});
+
+test("a view opens at the tick trait, never past its cell's tick", () => {
+  const earlier = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 4 });
+  assert.equal(earlier.view.tick, 4, "where the figure's views were");
+  assert.equal(earlier.model.saved, 0);
+  const later = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 400, live: true });
+  assert.equal(later.view.tick, 10, "the cell's picture, whatever was played since");
+  assert.equal(later.model.get("tick"), 10);
+  assert.equal(requests(later.model).length, 0);
+});
+
+test("a figure asked to fit opens scaled to what is drawn, once", () => {
+  const { window, view } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10, fit: true });
+  window.frame();
+  const fitted = view.player.fittedViewport(10);
+  assert.deepEqual(view.player.userViewport, fitted);
+  view.act("page-view");
+  window.frame();
+  assert.equal(view.player.userViewport, null, "the page button still shows the whole page");
+  const { window: other, view: plain } = mount({ snapshot: new DataView(walkChunk(10)), shown_tick: 10, tick: 10 });
+  other.frame();
+  assert.equal(plain.player.userViewport, null);
 });
