@@ -31,6 +31,7 @@ MESSAGES: dict[str, str] = {
     "end_without_to": "end without to",
     "bad_to": "to doesn't like {value} as input",
     "is_primitive": "{name} is a primitive",
+    "bad_default": "Bad default expression for optional input: {value}",
     "stopped": "Stopped!",
     "too_deep": "this instruction nests too deeply (thousands of levels inside each other)",
     "list_too_deep": "lists nested more than {depth} deep",

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from . import nodes as n
+from .definitions import OptionalInput
 from .nesting import (
     CONSTANT_TEXT,
     HOIST_DEPTH,
@@ -39,6 +40,7 @@ from .nesting import (
 )
 from .sourcemap import Expr, FunctionBuilder, build
 from .treeify import Arity, treeify
+from .values import show_form
 
 # The Python function behind each infix operator; comparisons also have a bool form.
 OPERATORS = {
@@ -154,16 +156,28 @@ class Compiler:
         body: Sequence[n.Token],
         *,
         generator: bool = False,
+        optional: Sequence[OptionalInput] = (),
+        rest: str | None = None,
     ) -> Callable:
         """Gives the Python function of a procedure (inputs bound dynamically); with
-        `generator`, the version that processes run, which can suspend at `wait`."""
+        `generator`, the version that processes run, which can suspend at `wait`.
+
+        `inputs` are the required inputs; each `optional` one has a default expression,
+        computed when a call leaves it out (after the inputs before it
+        are bound, as UCBLogo); `rest` is given the list of the inputs past those."""
         self._depths.clear()
-        local_names = frozenset(inputs) | _let_names(body)
+        optional_names = [input_.name for input_ in optional]
+        names = [*inputs, *optional_names, *([] if rest is None else [rest])]
+        local_names = frozenset(names) | _let_names(body)
         context = Context(
             "procedure", procedure=name, local_names=local_names, generator=generator
         )
         trees = treeify(body, self.environment.arity_of, local_names)
-        arguments = [f"a{i}" for i in range(len(inputs))]
+        required = len(inputs)
+        arguments = [f"a{i}" for i in range(required)]
+        arguments += [f"a{i}=_UNBOUND" for i in range(required, required + len(optional))]
+        if rest is not None:
+            arguments.append(f"*a{len(names) - 1}")
         function_name = python_name("G_" if generator else "U_", name)
         fb = FunctionBuilder(f"def {function_name}({', '.join(arguments)}):")
         fb.emit("V = _V")
@@ -181,15 +195,23 @@ class Compiler:
             fb.emit("_RT.local_frames.append(_saved)")
         else:
             fb.emit("_saved = None")
+        if not generator:
+            # All saved first: the default expressions may fail, the finally restores all.
+            for index, variable in enumerate(names):
+                fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
         for index, variable in enumerate(inputs):
             fb.emit(f"if a{index} is None: _no_input({name!a}, {variable!a})")
-            if generator:
-                fb.emit(f"_saved.append(({variable!a}, V.get({variable!a}, _UNBOUND)))")
-            else:
-                fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
-            fb.emit(f"V[{variable!a}] = a{index}")
+            self._bind(fb, index, variable, generator)
         fb.emit("try:")
         fb.depth += 1
+        for index, input_ in enumerate(optional, start=required):
+            fb.emit(f"if a{index} is _UNBOUND:")
+            fb.depth += 1
+            self._default(fb, context, name, input_, f"a{index}")
+            fb.depth -= 1
+            self._bind(fb, index, input_.name, generator)
+        if rest is not None:
+            self._bind(fb, len(names) - 1, rest, generator)
         self.statements(fb, context, trees)
         fb.emit("return None")
         fb.depth -= 1
@@ -206,13 +228,31 @@ class Compiler:
                 fb.emit("_RT.local_frames.pop()")
                 fb.emit("_restore(V, _saved)")
             # Restored last-bound first, so a name given twice ends with its outer value.
-            for index, variable in reversed(list(enumerate(inputs))):
+            for index, variable in reversed(list(enumerate(names))):
                 fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
                 fb.emit(f"else: V[{variable!a}] = s{index}")
-            if not inputs and not uses_locals:
+            if not names and not uses_locals:
                 fb.emit("pass")
         fb.depth -= 1
         return self.finish(fb, name, function_name)
+
+    def _bind(self, fb: FunctionBuilder, index: int, variable: str, generator: bool) -> None:
+        if generator:
+            fb.emit(f"_saved.append(({variable!a}, V.get({variable!a}, _UNBOUND)))")
+        fb.emit(f"V[{variable!a}] = a{index}")
+
+    def _default(
+        self, fb: FunctionBuilder, context: Context, procedure: str, input_: OptionalInput,
+        target: str,
+    ) -> None:
+        """Computes an optional input's default into `target`: its list must hold one
+        expression, else the call fails as UCBLogo's does."""
+        trees = treeify(input_.tokens, self.environment.arity_of, context.local_names)
+        if len(trees) != 1:
+            shown = show_form((input_.name, *input_.default))
+            fb.emit(f"_fault('bad_default', value={shown!a})")
+            return
+        fb.emit(build([f"{target} = ", self.expression(fb, context, trees[0], procedure)]))
 
     def compile_list(
         self,
@@ -506,11 +546,12 @@ def _raise_fault(fault: n.Fault) -> str:
 
 
 def _binds_locals(body: Sequence[n.Token]) -> bool:
-    """Whether a body may call `local` or `let`, so the procedure keeps a list of saved values."""
+    """Whether a body may call `local`, `localmake` or `let`, so the procedure keeps a list of
+    saved values."""
     pending = [body]  # no recursion: lists may nest thousands deep
     while pending:
         for token in pending.pop():
-            if isinstance(token, n.Word) and token.name in ("local", "let"):
+            if isinstance(token, n.Word) and token.name in ("local", "localmake", "let"):
                 return True
             if isinstance(token, n.ListLiteral):
                 pending.append(token.items)

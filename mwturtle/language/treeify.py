@@ -72,6 +72,7 @@ class _Treeifier:
         self.position = 0
         self.arity_of = arity_of
         self.local_names = local_names
+        self.open_parens = 0  # how many `(` the token at `position` is inside
 
     def peek(self) -> n.Token | None:
         return self.tokens[self.position] if self.position < len(self.tokens) else None
@@ -114,8 +115,13 @@ class _Treeifier:
             raise _fault(token, "unexpected_close_paren")
         return self.expression(0, caller=None)
 
-    def expression(self, minimum_priority: int, caller: str | None) -> n.Token:
-        left = self.operand(caller)
+    def expression(
+        self, minimum_priority: int, caller: str | None, left: n.Token | None = None
+    ) -> n.Token:
+        """An operand and the infix operators after it of at least `minimum_priority`; with
+        `left`, that operand is already read."""
+        if left is None:
+            left = self.operand(caller)
         while True:
             token = self.peek()
             if not isinstance(token, n.Infix) or token.unary:
@@ -138,7 +144,8 @@ class _Treeifier:
     def operand(self, caller: str | None) -> n.Token:
         token = self.peek()
         if token is None or (isinstance(token, n.Paren) and not token.opening):
-            if caller is None:
+            if caller is None or (token is not None and not self.open_parens):
+                # A `)` with no `(` before it (`show )`) is that, whoever wanted an input.
                 raise _fault(token or self.tokens[-1], "unexpected_close_paren")
             at = token or self.tokens[-1]
             raise _fault(at, "not_enough_inputs", hint=self._variable_hint(caller), name=caller)
@@ -176,11 +183,25 @@ class _Treeifier:
         raise _fault(token, "dont_know", name=getattr(token, "text", "?"))
 
     def parenthesised(self, opening: n.Paren) -> n.Token:
+        self.open_parens += 1
+        try:
+            return self._inside_parentheses(opening)
+        finally:
+            self.open_parens -= 1
+
+    def _inside_parentheses(self, opening: n.Paren) -> n.Token:
         token = self.peek()
+        inner: n.Token | None = None
         if isinstance(token, n.Word):
             self.take()
-            return self.call(token, parenthesised=True, opening=opening)
-        inner = self.expression(0, caller=None)
+            following = self.peek()
+            if not (isinstance(following, n.Infix) and not following.unary):
+                return self.call(token, parenthesised=True, opening=opening)
+            # `(xcor + 5)`, `(sum + 5)`: a name right before an infix operator is a call with
+            # no inputs, the left operand of the operator (as UCBLogo).
+            inner = self.expression(0, caller=None, left=self.call_with_none(token))
+        if inner is None:
+            inner = self.expression(0, caller=None)
         closing = self.peek()
         if not (isinstance(closing, n.Paren) and not closing.opening):
             if closing is None:
@@ -190,8 +211,11 @@ class _Treeifier:
         return inner
 
     def call(
-        self, word: n.Word, *, parenthesised: bool, opening: n.Paren | None = None
+        self, word: n.Word, *, parenthesised: bool, opening: n.Paren | None = None,
+        count: int | None = None,
     ) -> n.Call:
+        """A call of `word` with its inputs: up to the `)` when `parenthesised`, else its
+        default number of them (or `count`)."""
         name = word.name
         if name == "to":
             raise _fault(word, "to_inside")
@@ -215,9 +239,18 @@ class _Treeifier:
                 kind = "not_enough_inputs" if len(args) < arity.minimum else "too_many_inputs"
                 raise _fault(word, kind, name=name)
         else:
-            for _ in range(arity.default):
+            for _ in range(arity.default if count is None else count):
                 args.append(self.expression(0, caller=name))
         return n.Call(name=name, args=tuple(args), **_at(word))
+
+    def call_with_none(self, word: n.Word) -> n.Call:
+        """`word` called with no inputs, when its arity allows that."""
+        call = self.call(word, parenthesised=False, count=0)
+        arity = self.arity_of(word.name)
+        if arity is not None and not arity.admits(0):
+            name, at = word.name, self.peek() or word  # at the operator, where an input lacks
+            raise _fault(at, "not_enough_inputs", hint=self._variable_hint(name), name=name)
+        return call
 
     def _variable_hint(self, name: str) -> str | None:
         return hint("did_you_mean_var", name=name) if name in self.local_names else None

@@ -26,7 +26,7 @@ from ..language.compiler import (
     StopSignal,
     python_name,
 )
-from ..language.definitions import Definition, split_definitions
+from ..language.definitions import Definition, split_after, split_definitions
 from ..language.reader import read, tokens_of_value
 from ..language.sourcemap import locate
 from ..language.treeify import Arity
@@ -38,6 +38,7 @@ from .primitives import Primitive, all_primitives
 from .primitives.control import repeat_count
 from .primitives.logic import truth
 from .primitives.math import OPERATOR_FUNCTIONS
+from .primitives.procedures import CHANGES_PROCEDURES
 from .scheduler import wait_ticks
 from .trampoline import run_plainly
 from .variables import UNBOUND, Variables, make_local, restore
@@ -61,8 +62,7 @@ class Procedure:
 
     @property
     def arity(self) -> Arity:
-        count = len(self.definition.inputs)
-        return Arity(count, count, count)
+        return self.definition.arity
 
 
 def _dont_say(value: Value) -> None:
@@ -188,7 +188,10 @@ class Interpreter(Environment):
     def _compile_on_first_call(self, name: str) -> Callable[..., Any]:
         def first_call(*arguments: Any) -> Any:
             definition = self.procedures[name].definition
-            function = self.compiler.compile_procedure(name, definition.inputs, definition.body)
+            function = self.compiler.compile_procedure(
+                name, definition.inputs, definition.body,
+                optional=definition.optional, rest=definition.rest,
+            )
             self.namespace[python_name("U_", name)] = function
             return function(*arguments)
 
@@ -200,7 +203,8 @@ class Interpreter(Environment):
         def first_call(*arguments: Any) -> Any:
             definition = self.procedures[name].definition
             function = self.compiler.compile_procedure(
-                name, definition.inputs, definition.body, generator=True
+                name, definition.inputs, definition.body, generator=True,
+                optional=definition.optional, rest=definition.rest,
             )
             self.namespace[python_name("G_", name)] = function
             return function(*arguments)
@@ -241,8 +245,9 @@ class Interpreter(Environment):
         calls = {}
         for name, procedure in self.procedures.items():
             definition = procedure.definition
-            local_names = frozenset(definition.inputs)
-            calls[name] = self._calls_in_place(definition.body, local_names)
+            local_names = frozenset(definition.names)
+            defaults = [token for input_ in definition.optional for token in input_.tokens]
+            calls[name] = self._calls_in_place([*defaults, *definition.body], local_names)
         waiting = {
             name for name, called in calls.items()
             if "wait" in called or RUNS_A_BUILT_LIST in called
@@ -259,12 +264,8 @@ class Interpreter(Environment):
     def define(self, definition: Definition, *, start_generation: bool = True) -> None:
         """Adds or replaces a procedure; primitives cannot be redefined."""
         if definition.name in self.primitives:
-            raise LogoError(
-                "is_primitive",
-                name=definition.name,
-                line=definition.line,
-                column=definition.column,
-            )
+            where = {"line": definition.line, "column": definition.column} if definition.line else {}
+            raise LogoError("is_primitive", name=definition.name, **where)
         self.procedures[definition.name] = Procedure(definition)
         if start_generation:
             self._new_generation()
@@ -353,9 +354,9 @@ class Interpreter(Environment):
         procedure = self.procedures.get(name)
         if procedure is None:
             raise LogoError("dont_know", name=name)
-        wanted = len(procedure.definition.inputs)  # a procedure takes a fixed number
-        if len(arguments) != wanted:
-            few = len(arguments) < wanted
+        arity = procedure.arity
+        if not arity.admits(len(arguments)):
+            few = len(arguments) < arity.minimum
             raise LogoError("not_enough_inputs" if few else "too_many_inputs", name=name)
         # Looked up at each call: the first call replaces the entry with the compiled code.
         return self.namespace[_procedure_key(name)](*arguments)
@@ -401,14 +402,17 @@ class Interpreter(Environment):
 
     def _run_source(self, source: str) -> None:
         tokens = read(source)
-        definitions, instructions, definition_error = split_definitions(tokens)
+        definitions, instructions, definition_error = split_definitions(tokens, source)
         for definition in definitions:
             self.define(definition, start_generation=False)
         if definitions:
             self._new_generation()
         if definition_error is not None:
             raise definition_error
-        self.check_result(self.compiler.compile_list(instructions, toplevel=True)())
+        # Compiled a part at a time when a line changes the procedure table (`define`): the
+        # lines after it are treeified with the new arities, as UCBLogo reads line by line.
+        for part in split_after(instructions, CHANGES_PROCEDURES):
+            self.check_result(self.compiler.compile_list(part, toplevel=True)())
 
     def execute(self, function: Callable[[], Any]) -> Any:
         """Calls a function that runs Logo code, turning every failure into a located

@@ -82,6 +82,7 @@ def all_primitives() -> dict[str, Primitive]:
         logic,
         math,
         output,
+        procedures,
         processes,
         variables,
         vectors,

@@ -1,4 +1,5 @@
-"""Variables: make, thing, local, let, name?. Inputs and locals are dynamically scoped."""
+"""Variables: make, name, thing, local, localmake, let, global, name?. Inputs and locals are
+dynamically scoped."""
 
 from __future__ import annotations
 
@@ -21,6 +22,12 @@ def make(runtime: Any, name: Value, value: Value) -> None:
     runtime.variables[_name("make", name)] = value
 
 
+@primitive("name", arity=(2, 2, 2), outputs=False, needs_runtime=True)
+def name(runtime: Any, value: Value, name: Value) -> None:
+    """name value "name: make with its inputs the other way round."""
+    runtime.variables[_name("name", name)] = value
+
+
 @primitive("thing", arity=(1, 1, 1), needs_runtime=True)
 def thing(runtime: Any, name: Value) -> Value:
     """thing "name: the value of the variable; :name is short for it."""
@@ -33,6 +40,24 @@ def local(runtime: Any, *names: Value) -> None:
     for value in names:
         for name in value if type(value) is tuple else (value,):
             runtime.make_local(_name("local", name))
+
+
+@primitive("localmake", arity=(2, 2, 2), outputs=False, needs_runtime=True)
+def localmake(runtime: Any, name: Value, value: Value) -> None:
+    """localmake "name value: local "name, then make "name value."""
+    word = _name("localmake", name)
+    runtime.make_local(word)
+    runtime.variables[word] = value
+
+
+@primitive("global", arity=(1, 1, -1), outputs=False, needs_runtime=True)
+def global_(runtime: Any, *names: Value) -> None:
+    """global "name, global [a b]: declare global variables. All variables not local to a
+    procedure are global already, so it checks its names and leaves values as they are (a
+    new one has no value, as in UCBLogo)."""
+    for value in names:
+        for word in value if type(value) is tuple else (value,):
+            _name("global", word)
 
 
 @primitive("let", arity=(1, 1, 1), outputs=False, needs_runtime=True)
