@@ -163,11 +163,10 @@ class Compiler:
         `generator`, the version that processes run, which can suspend at `wait`.
 
         `inputs` are the required inputs; each `optional` one has a default expression,
-        computed when a call leaves it out (after the inputs before it
-        are bound, as UCBLogo); `rest` is given the list of the inputs past those."""
+        computed when a call leaves it out (after the inputs before it are bound, as
+        UCBLogo); `rest` is given the list of the inputs past those."""
         self._depths.clear()
-        optional_names = [input_.name for input_ in optional]
-        names = [*inputs, *optional_names, *([] if rest is None else [rest])]
+        names = [*inputs, *(input_.name for input_ in optional), *([rest] if rest else [])]
         local_names = frozenset(names) | _let_names(body)
         context = Context(
             "procedure", procedure=name, local_names=local_names, generator=generator
@@ -195,23 +194,7 @@ class Compiler:
             fb.emit("_RT.local_frames.append(_saved)")
         else:
             fb.emit("_saved = None")
-        if not generator:
-            # All saved first: the default expressions may fail, the finally restores all.
-            for index, variable in enumerate(names):
-                fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
-        for index, variable in enumerate(inputs):
-            fb.emit(f"if a{index} is None: _no_input({name!a}, {variable!a})")
-            self._bind(fb, index, variable, generator)
-        fb.emit("try:")
-        fb.depth += 1
-        for index, input_ in enumerate(optional, start=required):
-            fb.emit(f"if a{index} is _UNBOUND:")
-            fb.depth += 1
-            self._default(fb, context, name, input_, f"a{index}")
-            fb.depth -= 1
-            self._bind(fb, index, input_.name, generator)
-        if rest is not None:
-            self._bind(fb, len(names) - 1, rest, generator)
+        self._bind_inputs(fb, context, name, inputs, optional=optional, rest=rest)
         self.statements(fb, context, trees)
         fb.emit("return None")
         fb.depth -= 1
@@ -235,6 +218,31 @@ class Compiler:
                 fb.emit("pass")
         fb.depth -= 1
         return self.finish(fb, name, function_name)
+
+    def _bind_inputs(
+        self, fb: FunctionBuilder, context: Context, name: str, inputs: Sequence[str],
+        *, optional: Sequence[OptionalInput], rest: str | None,
+    ) -> None:
+        """Binds the inputs, the required ones before the `try`, the others (whose defaults
+        may fail) inside it; plain code saves every hidden value first, for the finally."""
+        generator = context.generator
+        names = [*inputs, *(input_.name for input_ in optional), *([rest] if rest else [])]
+        if not generator:
+            for index, variable in enumerate(names):
+                fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
+        for index, variable in enumerate(inputs):
+            fb.emit(f"if a{index} is None: _no_input({name!a}, {variable!a})")
+            self._bind(fb, index, variable, generator)
+        fb.emit("try:")
+        fb.depth += 1
+        for index, input_ in enumerate(optional, start=len(inputs)):
+            fb.emit(f"if a{index} is _UNBOUND:")
+            fb.depth += 1
+            self._default(fb, context, name, input_, f"a{index}")
+            fb.depth -= 1
+            self._bind(fb, index, input_.name, generator)
+        if rest is not None:
+            self._bind(fb, len(names) - 1, rest, generator)
 
     def _bind(self, fb: FunctionBuilder, index: int, variable: str, generator: bool) -> None:
         if generator:

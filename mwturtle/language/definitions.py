@@ -14,7 +14,7 @@ input (`[:more]`, the list of the inputs past the others), then the default numb
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 from ..errors import LogoError
@@ -123,13 +123,10 @@ class Definition:
 
     def renamed(self, name: str) -> Definition:
         """The same procedure under another name (`copydef`): its `to` line says so."""
-        source = self.source
-        if source is not None:
-            source = (format_value(Definition(name, **_fields_but_name(self)).title()),
-                      *source[1:])
-        fields = _fields_but_name(self)
-        fields["source"] = source
-        return Definition(name, **fields)
+        renamed = replace(self, name=name)
+        if self.source is None:
+            return renamed
+        return replace(renamed, source=(format_value(renamed.title()), *self.source[1:]))
 
     def placed_text(self) -> str:
         """The typed lines at their place in the cell that defined them (blank lines before),
@@ -137,20 +134,6 @@ class Definition:
         if self.source is None or self.line < 1:
             return ""
         return "\n" * (self.line - 1) + "\n".join(self.source)
-
-
-def _fields_but_name(definition: Definition) -> dict:
-    return {
-        "inputs": definition.inputs,
-        "body": definition.body,
-        "line": definition.line,
-        "column": definition.column,
-        "optional": definition.optional,
-        "rest": definition.rest,
-        "default_count": definition.default_count,
-        "given_lines": definition.given_lines,
-        "source": definition.source,
-    }
 
 
 def split_definitions(
@@ -207,10 +190,12 @@ class _Inputs:
     default_count: int | None = None
 
     def refuse(self, value: Value, at: n.Token | None = None) -> LogoError:
-        where = {} if at is None or not at.line else {"line": at.line, "column": at.column}
+        line, column = (None, None) if at is None or not at.line else (at.line, at.column)
         if self.who == "to":
-            return LogoError("bad_to", value=show_form(value), **where)
-        return LogoError("doesnt_like", name=self.who, value=show_form(value), **where)
+            return LogoError("bad_to", value=show_form(value), line=line, column=column)
+        return LogoError(
+            "doesnt_like", name=self.who, value=show_form(value), line=line, column=column
+        )
 
     def add(self, entry: Value, name: str | None, default: tuple | None,
             tokens: tuple[n.Token, ...], at: n.Token | None) -> None:
@@ -231,6 +216,25 @@ class _Inputs:
             if self.rest is not None:
                 raise self.refuse(entry, at)
             self.optional.append(OptionalInput(name, default, tokens))
+
+    def definition(
+        self, name: str, body: tuple[n.Token, ...], at: n.Token | None = None, *,
+        given_lines: tuple[tuple, ...] = (), source: tuple[str, ...] | None = None,
+    ) -> Definition:
+        """The procedure with these inputs: its lines as typed (`source`) or as `define`
+        was given them."""
+        return Definition(
+            name=name,
+            inputs=tuple(self.required),
+            body=body,
+            line=at.line if at is not None else 0,
+            column=at.column if at is not None else 0,
+            optional=tuple(self.optional),
+            rest=self.rest,
+            default_count=self.default_count,
+            given_lines=given_lines,
+            source=source,
+        )
 
     def _default_count(self, entry: Value, at: n.Token | None) -> None:
         count = entry if type(entry) is int else None
@@ -288,24 +292,7 @@ def from_lists(name: str, value: Value) -> Definition:
             raise LogoError("doesnt_like", name="define", value=show_form(value))
         body.extend(tokens_of_value(line))
         body.append(n.Newline(line=0, column=0))
-    inputs = header_from_list(value[0])
-    return _made(name, inputs, tuple(body), 0, 0, tuple(lines), None)
-
-
-def _made(name: str, inputs: _Inputs, body: tuple[n.Token, ...], line: int, column: int,
-          given_lines: tuple[tuple, ...], source: tuple[str, ...] | None) -> Definition:
-    return Definition(
-        name=name,
-        inputs=tuple(inputs.required),
-        body=body,
-        line=line,
-        column=column,
-        optional=tuple(inputs.optional),
-        rest=inputs.rest,
-        default_count=inputs.default_count,
-        given_lines=given_lines,
-        source=source,
-    )
+    return header_from_list(value[0]).definition(name, tuple(body), given_lines=tuple(lines))
 
 
 # --- `to ... end` ---------------------------------------------------------------------------
@@ -329,9 +316,9 @@ def _definition(tokens: Sequence[n.Token], index: int, text: str) -> tuple[Defin
         token = tokens[index]
         if at_line_start and isinstance(token, n.Word) and token.name == "end":
             index += 1
-            source = tuple(text.splitlines()[to_word.line - 1 : token.line]) if text else None
-            definition = _made(
-                name_token.name, inputs, tuple(body), to_word.line, to_word.column, (), source
+            lines = text.splitlines()[to_word.line - 1 : token.line]
+            definition = inputs.definition(
+                name_token.name, tuple(body), to_word, source=tuple(lines) if text else None
             )
             return definition, index
         if at_line_start and isinstance(token, n.Word) and token.name == "to":

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from IPython.core.error import UsageError
@@ -86,10 +86,9 @@ def error_message(error: LogoError, source: str) -> str:
 
 @dataclass
 class _Workspace:
-    """One project and the source of the cell that defined each of its procedures."""
+    """One project (its procedures keep their own text, shown under an error in them)."""
 
     project: Project
-    sources: dict[str, str] = field(default_factory=dict)
 
 
 @magics_class
@@ -143,7 +142,6 @@ class LogoMagics(Magics):
         project = workspace.project
         world = project.world
         interpreter = project.interpreter
-        before = dict(interpreter.procedures)
         previous_output = interpreter.on_output
         # Printed text appears as it is written: a long cell shows its progress.
         interpreter.on_output = _print_now
@@ -158,8 +156,8 @@ class LogoMagics(Magics):
             project.run(source, ticks=max(0, arguments.ticks))
         except LogoError as error:
             ok = False
-            # An error inside a procedure is located in the cell that defined it.
-            where = workspace.sources.get(error.procedure, source) if error.procedure else source
+            # An error inside a procedure is located in the lines that defined it.
+            where = interpreter.procedure_text(error.procedure) or source
             sys.stdout.flush()
             sys.stderr.write(error_message(error, where) + "\n")
             sys.stderr.flush()
@@ -168,9 +166,6 @@ class LogoMagics(Magics):
             sys.stderr.write(str(LogoError("stopped")) + "\n")
         finally:
             interpreter.on_output = previous_output
-            for name, procedure in interpreter.procedures.items():
-                if before.get(name) is not procedure:
-                    workspace.sources[name] = source
         return ok
 
     def _show(self, workspace: _Workspace, arguments: argparse.Namespace) -> None:

@@ -264,11 +264,19 @@ class Interpreter(Environment):
     def define(self, definition: Definition, *, start_generation: bool = True) -> None:
         """Adds or replaces a procedure; primitives cannot be redefined."""
         if definition.name in self.primitives:
-            where = {"line": definition.line, "column": definition.column} if definition.line else {}
-            raise LogoError("is_primitive", name=definition.name, **where)
+            line = definition.line or None  # 0 when `define` made it: the caller's place
+            column = definition.column if line else None
+            raise LogoError("is_primitive", name=definition.name, line=line, column=column)
         self.procedures[definition.name] = Procedure(definition)
         if start_generation:
             self._new_generation()
+
+    def procedure_text(self, name: str | None) -> str:
+        """The typed lines of a procedure at their place in the cell that defined it (so an
+        error's line number reads as there); empty for no such procedure or one `define`
+        made."""
+        procedure = self.procedures.get(name) if name else None
+        return procedure.definition.placed_text() if procedure is not None else ""
 
     # --- running -------------------------------------------------------------------------
 
