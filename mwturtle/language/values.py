@@ -4,6 +4,10 @@ A Logo word is a Python `str` (or an `int`/`float` when it is a number that arit
 a Logo list is a Python `tuple` of values. The booleans are the words ``"true"`` and
 ``"false"``. Tuples are immutable like Logo lists, hashable (compiled blocks are cached by
 value) and `butfirst`/`fput` copy in C, which stays cheap for lists of thousands of items.
+
+A Logo array is an `Array`: mutable (`setitem`), so it is equal only to itself and hashed
+by identity. A list holding an array is still a fine cache key: it finds the same array
+object, whatever was stored in it since.
 """
 
 from __future__ import annotations
@@ -13,7 +17,23 @@ import re
 from functools import lru_cache
 from typing import TypeAlias
 
-Value: TypeAlias = str | int | float | tuple
+
+class Array:
+    """A Logo array: its items and the index of the first (`origin`, 1 unless `@0`).
+
+    Equality and hashing are by identity (object's own), as UCBLogo's `equal?` on arrays."""
+
+    __slots__ = ("__weakref__", "items", "origin")
+
+    def __init__(self, items: list[Value], origin: int = 1) -> None:
+        self.items = items
+        self.origin = origin
+
+    def __repr__(self) -> str:
+        return f"Array({self.items!r}, origin={self.origin})"
+
+
+Value: TypeAlias = str | int | float | tuple | Array
 
 TRUE = "true"
 FALSE = "false"
@@ -90,6 +110,9 @@ def format_value(value: Value, *, top: bool = True, brackets: bool = False) -> s
         # stack, so a list nested 100 000 deep is a clean "Stack overflow", never a crash.
         inner = " ".join([format_value(item, top=False) for item in value])
         return inner if top and not brackets else f"[{inner}]"
+    if value.__class__ is Array:
+        # Braces always, and no origin, as UCBLogo prints `{a b}@0`.
+        return "{" + " ".join([format_value(item, top=False) for item in value.items]) + "}"
     return str(value)
 
 
@@ -107,6 +130,8 @@ def equal(a: Value, b: Value) -> bool:
     """Gives Logo equality: numbers by value, words ignoring case, lists item by item."""
     if a is b:
         return True
+    if a.__class__ is Array or b.__class__ is Array:
+        return False  # an array is equal only to itself
     number_a, number_b = as_number(a), as_number(b)
     if number_a is not None and number_b is not None:
         return number_a == number_b
@@ -123,4 +148,4 @@ def equal(a: Value, b: Value) -> bool:
 
 def is_word(value: Value) -> bool:
     """Gives whether the value is a word (numbers are words too)."""
-    return type(value) is not tuple
+    return type(value) is not tuple and type(value) is not Array

@@ -77,6 +77,7 @@ def all_primitives() -> dict[str, Primitive]:
     """Gives the whole table, every family loaded."""
     # Imported here, not at the top: the family modules import this one for `primitive`.
     from . import (  # noqa: F401, PLC0415
+        arrays,
         control,
         lists,
         logic,

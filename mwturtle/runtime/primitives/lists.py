@@ -7,8 +7,18 @@ from __future__ import annotations
 
 from typing import Any
 
-from ...language.values import FALSE, TRUE, Value, as_number, equal, format_value, logo_bool
+from ...language.values import (
+    FALSE,
+    TRUE,
+    Array,
+    Value,
+    as_number,
+    equal,
+    format_value,
+    logo_bool,
+)
 from . import doesnt_like, primitive
+from .arrays import array_item
 from .math import integer
 
 
@@ -18,7 +28,10 @@ def _word_text(value: Value) -> str:
 
 @primitive("first", arity=(1, 1, 1))
 def first(thing: Value) -> Value:
-    """first thing: the first item of a list, or the first character of a word."""
+    """first thing: the first item of a list, or the first character of a word (of an
+    array: its origin, as UCBLogo)."""
+    if type(thing) is Array:
+        return thing.origin
     if type(thing) is tuple:
         if not thing:
             raise doesnt_like("first", thing)
@@ -70,7 +83,10 @@ def butlast(thing: Value) -> Value:
 
 @primitive("item", arity=(2, 2, 2))
 def item(index: Value, thing: Value) -> Value:
-    """item n thing: the n-th item of a list or character of a word, counting from 1."""
+    """item n thing: the n-th item of a list or character of a word, counting from 1 (or
+    of an array, counting from its origin)."""
+    if type(thing) is Array:
+        return array_item("item", index, thing)
     position = integer("item", index)
     sequence = thing if type(thing) is tuple else _word_text(thing)
     if not 1 <= position <= len(sequence):
@@ -81,6 +97,8 @@ def item(index: Value, thing: Value) -> Value:
 @primitive("count", arity=(1, 1, 1))
 def count(thing: Value) -> int:
     """count thing: the number of items of a list or characters of a word."""
+    if type(thing) is Array:
+        return len(thing.items)
     return len(thing) if type(thing) is tuple else len(_word_text(thing))
 
 
@@ -151,7 +169,7 @@ def empty(thing: Value) -> str:
 @primitive("word?", "wordp", arity=(1, 1, 1))
 def is_word(thing: Value) -> str:
     """word? thing: true for words (numbers are words)."""
-    return FALSE if type(thing) is tuple else TRUE
+    return FALSE if type(thing) is tuple or type(thing) is Array else TRUE
 
 
 @primitive("list?", "listp", arity=(1, 1, 1))

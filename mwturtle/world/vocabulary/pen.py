@@ -44,7 +44,7 @@ def pendown_p(runtime: Any) -> str:
 
 
 def color_input(primitive_name: str, value: Value) -> float:
-    if isinstance(value, tuple):
+    if not isinstance(value, (str, int, float)):  # a list or an array
         raise doesnt_like(primitive_name, value)
     try:
         return color_number(value.lower() if isinstance(value, str) else value)
