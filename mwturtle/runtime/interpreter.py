@@ -92,6 +92,8 @@ class Interpreter(Environment):
     def __init__(self, seed: int = 0, extra_primitives: dict[str, Primitive] | None = None) -> None:
         self.primitives: dict[str, Primitive] = {**all_primitives(), **(extra_primitives or {})}
         self.procedures: dict[str, Procedure] = {}
+        # What `bury` hides from the workspace commands: procedure names, `:name`s.
+        self.buried: set[str] = set()
         self.variables = Variables()
         self.random = random.Random(seed)
         self.repcount = -1
@@ -271,6 +273,19 @@ class Interpreter(Environment):
         if start_generation:
             self._new_generation()
 
+    def undefine(self, name: str) -> None:
+        """Forgets a procedure (`erase`); code compiled before that calls it says it is not
+        known."""
+        del self.procedures[name]
+        self.buried.discard(name)
+
+        def erased(*_arguments: Any) -> None:
+            raise LogoError("dont_know", name=name)
+
+        self.namespace[python_name("U_", name)] = erased
+        self.namespace[python_name("G_", name)] = erased
+        self._new_generation()
+
     def procedure_text(self, name: str | None) -> str:
         """The typed lines of a procedure at their place in the cell that defined it (so an
         error's line number reads as there); empty for no such procedure or one `define`
@@ -407,6 +422,10 @@ class Interpreter(Environment):
             error.output = self.take_output()  # type: ignore[attr-defined]
             raise
         return self.take_output()
+
+    def run_text(self, source: str) -> None:
+        """Runs Logo text as a cell inside the running one (`load`)."""
+        self._run_source(source)
 
     def _run_source(self, source: str) -> None:
         tokens = read(source)

@@ -87,6 +87,7 @@ def all_primitives() -> dict[str, Primitive]:
         processes,
         variables,
         vectors,
+        workspace,
     )
 
     return PRIMITIVES

@@ -17,7 +17,9 @@ from . import doesnt_like, primitive
 
 # What changes the procedure table while a cell runs: the cell's next line is treeified
 # again after a line that calls one of these, as UCBLogo reads a line at a time.
-CHANGES_PROCEDURES = frozenset({"define", "copydef"})
+CHANGES_PROCEDURES = frozenset(
+    {"define", "copydef", "erase", "er", "erps", "erall", "load"}
+)
 
 
 def procedure_name(primitive_name: str, value: Value) -> str:

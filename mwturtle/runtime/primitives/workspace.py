@@ -1,0 +1,252 @@
+"""The workspace: po, pot, pots, pon, pons, pops, erase (er), erall, erps, erns, bury,
+unbury, buryall, contents, procedures, names, globals, primitives, save, load.
+
+A "contents list" names procedures and variables at once: a word (one procedure), a list of
+words (procedures), or `[[procedures] [variables]]` as `contents` gives it. Buried names are
+left out of what these print, list, erase and save, as in UCBLogo. `save` writes the
+workspace as Logo text (procedures as typed, then a `make` line per variable) to the one
+file it is given; `load` runs a file as a cell.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+from ...errors import LogoError
+from ...language.values import Value, format_number, show_form
+from . import doesnt_like, primitive
+from .procedures import definition_of, procedure_name
+
+# A word that needs backslashes before these to read back as the same word.
+_SPECIAL = re.compile(r'([\s\[\](){}+\-*/=<>;":~|\\])')
+
+
+def _targets(name: str, value: Value) -> tuple[list[str], list[str]]:
+    """The procedures and the variables a contents list names."""
+    if type(value) is not tuple:
+        return [procedure_name(name, value)], []
+    if all(type(item) is not tuple for item in value):
+        return [procedure_name(name, item) for item in value], []
+    parts = [*value, (), ()][:2]
+    if any(type(part) is not tuple for part in parts):
+        raise doesnt_like(name, value)
+    procedures, variables = parts
+    return (
+        [procedure_name(name, item) for item in procedures],
+        [procedure_name(name, item) for item in variables],
+    )
+
+
+def _procedures(runtime: Any) -> list[str]:
+    return sorted(name for name in runtime.procedures if name not in runtime.buried)
+
+
+def _names(runtime: Any) -> list[str]:
+    return sorted(name for name in runtime.variables if f":{name}" not in runtime.buried)
+
+
+def make_line(name: str, value: Value) -> str:
+    """`Make "x 3`: the instruction that gives the variable its value again (as `pons`)."""
+    return f"Make {_quoted(name)} {_literal(value)}"
+
+
+def _quoted(word: str) -> str:
+    return '"' + _SPECIAL.sub(r"\\\1", word)
+
+
+def _literal(value: Value) -> str:
+    if type(value) is int or type(value) is float:
+        return format_number(value)
+    if type(value) is str:
+        return _quoted(value)
+    return show_form(value)
+
+
+def _variable(runtime: Any, name: str) -> Value:
+    if name not in runtime.variables:
+        raise LogoError("no_value", name=name)
+    return runtime.variables[name]
+
+
+@primitive("po", "printout", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def po(runtime: Any, names: Value) -> None:
+    """po "name, po [names], po [[procedures] [variables]]: print the procedures as
+    typed and the variables as `make` lines."""
+    procedures, variables = _targets("po", names)
+    text = "".join(definition_of(runtime, "po", name).printout() for name in procedures)
+    lines = [make_line(name, _variable(runtime, name)) + "\n" for name in variables]
+    runtime.write(text + "".join(lines))
+
+
+def _title(runtime: Any, name: str) -> str:
+    definition = definition_of(runtime, "pot", name)
+    return definition.fulltext()[0] if definition.source else show_form(definition.title())[1:-1]
+
+
+@primitive("pot", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def pot(runtime: Any, names: Value) -> None:
+    """pot "name, pot [names]: print the procedures' title lines."""
+    procedures, variables = _targets("pot", names)
+    lines = [_title(runtime, name) + "\n" for name in procedures]
+    lines += [make_line(name, _variable(runtime, name)) + "\n" for name in variables]
+    runtime.write("".join(lines))
+
+
+@primitive("pots", arity=(0, 0, 0), outputs=False, needs_runtime=True)
+def pots(runtime: Any) -> None:
+    """pots: print the title line of every procedure."""
+    runtime.write("".join(_title(runtime, name) + "\n" for name in _procedures(runtime)))
+
+
+@primitive("pops", arity=(0, 0, 0), outputs=False, needs_runtime=True)
+def pops(runtime: Any) -> None:
+    """pops: print every procedure."""
+    po(runtime, tuple(_procedures(runtime)))
+
+
+@primitive("pon", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def pon(runtime: Any, names: Value) -> None:
+    """pon "name, pon [names]: print variables as `make` lines."""
+    words = [names] if type(names) is not tuple else list(names)
+    po(runtime, ((), tuple(words)))
+
+
+@primitive("pons", arity=(0, 0, 0), outputs=False, needs_runtime=True)
+def pons(runtime: Any) -> None:
+    """pons: print every variable as a `make` line."""
+    po(runtime, ((), tuple(_names(runtime))))
+
+
+@primitive("erase", "er", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def erase(runtime: Any, names: Value) -> None:
+    """erase "name, er [names], er [[procedures] [variables]]: forget them."""
+    procedures, variables = _targets("erase", names)
+    for name in procedures:
+        definition_of(runtime, "erase", name)  # a primitive or an unknown name: its error
+    for name in procedures:
+        runtime.undefine(name)
+    for name in variables:
+        runtime.variables.pop(name, None)
+
+
+@primitive("erps", arity=(0, 0, 0), outputs=False, needs_runtime=True)
+def erps(runtime: Any) -> None:
+    """erps: erase every procedure (buried ones stay)."""
+    for name in _procedures(runtime):
+        runtime.undefine(name)
+
+
+@primitive("erns", arity=(0, 0, 0), outputs=False, needs_runtime=True)
+def erns(runtime: Any) -> None:
+    """erns: erase every variable (buried ones stay)."""
+    for name in _names(runtime):
+        runtime.variables.pop(name, None)
+
+
+@primitive("erall", arity=(0, 0, 0), outputs=False, needs_runtime=True)
+def erall(runtime: Any) -> None:
+    """erall: erase every procedure and variable (buried ones stay)."""
+    erps(runtime)
+    erns(runtime)
+
+
+def _bury(runtime: Any, name: str, value: Value, *, buried: bool) -> None:
+    procedures, variables = _targets(name, value)
+    marks = [*procedures, *(f":{variable}" for variable in variables)]
+    if buried:
+        runtime.buried.update(marks)
+    else:
+        runtime.buried.difference_update(marks)
+
+
+@primitive("bury", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def bury(runtime: Any, names: Value) -> None:
+    """bury "name, bury [[procedures] [variables]]: hide them from po, er, save and the
+    lists (they still work)."""
+    _bury(runtime, "bury", names, buried=True)
+
+
+@primitive("unbury", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def unbury(runtime: Any, names: Value) -> None:
+    """unbury "name: show a buried procedure or variable again."""
+    _bury(runtime, "unbury", names, buried=False)
+
+
+@primitive("buryall", arity=(0, 0, 0), outputs=False, needs_runtime=True)
+def buryall(runtime: Any) -> None:
+    """buryall: bury every procedure and variable."""
+    _bury(runtime, "buryall", contents(runtime), buried=True)
+
+
+@primitive("contents", arity=(0, 0, 0), needs_runtime=True)
+def contents(runtime: Any) -> tuple:
+    """contents: [[procedures] [variables] []], the unburied ones."""
+    return (tuple(_procedures(runtime)), tuple(_names(runtime)), ())
+
+
+@primitive("procedures", arity=(0, 0, 0), needs_runtime=True)
+def procedures(runtime: Any) -> tuple:
+    """procedures: the list of the user's (unburied) procedures, sorted."""
+    return tuple(_procedures(runtime))
+
+
+@primitive("names", arity=(0, 0, 0), needs_runtime=True)
+def names(runtime: Any) -> tuple:
+    """names: [[] [variables]], the (unburied) variables with a value, sorted."""
+    return ((), tuple(_names(runtime)))
+
+
+@primitive("globals", arity=(0, 0, 0), needs_runtime=True)
+def globals_(runtime: Any) -> tuple:
+    """globals: the list of the (unburied) variables with a value, sorted."""
+    return tuple(_names(runtime))
+
+
+@primitive("primitives", arity=(0, 0, 0), needs_runtime=True)
+def primitives(runtime: Any) -> tuple:
+    """primitives: the list of every primitive's name, aliases included, sorted."""
+    return tuple(sorted(runtime.primitives))
+
+
+def _path(name: str, value: Value) -> Path:
+    if type(value) is tuple or value == "" or type(value) not in (str, int, float):
+        raise doesnt_like(name, value)
+    return Path(str(value))
+
+
+def workspace_text(runtime: Any) -> str:
+    """The (unburied) workspace as Logo text: the procedures, then a `make` per variable."""
+    text = "".join(runtime.procedures[name].definition.printout() for name in _procedures(runtime))
+    lines = [make_line(name, runtime.variables[name]) + "\n" for name in _names(runtime)]
+    return text + "".join(lines)
+
+
+@primitive("save", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def save(runtime: Any, file: Value) -> None:
+    """save "file: write the workspace to that file (relative to the working directory)."""
+    path = _path("save", file)
+    if path.is_dir():
+        raise LogoError("file_is_directory", name=str(path))
+    try:
+        path.write_text(workspace_text(runtime), encoding="utf-8")
+    except OSError as error:
+        raise LogoError("file_error", action="write", name=str(path),
+                        reason=error.strerror or type(error).__name__) from None
+
+
+@primitive("load", arity=(1, 1, 1), outputs=False, needs_runtime=True)
+def load(runtime: Any, file: Value) -> None:
+    """load "file: run the file's Logo text as a cell (its procedures are defined)."""
+    path = _path("load", file)
+    if path.is_dir():
+        raise LogoError("file_is_directory", name=str(path))
+    if not path.exists():
+        raise LogoError("file_missing", name=str(path))
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        reason = getattr(error, "strerror", None) or type(error).__name__
+        raise LogoError("file_error", action="read", name=str(path), reason=reason) from None
+    runtime.run_text(text)
