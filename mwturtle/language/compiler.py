@@ -394,6 +394,8 @@ class Compiler:
             return repr(value) if finite else f"float({str(value)!r})"
         if type(value) is str and len(value) > CONSTANT_TEXT:
             return bind(fb, "c", value)
+        if type(value) not in (str, int):
+            return bind(fb, "c", value)  # an array: the object itself, never a copy
         return ascii(value)
 
     def operator(self, fb: FunctionBuilder, context: Context, tree: n.Operator) -> Expr:

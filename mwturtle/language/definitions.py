@@ -266,7 +266,7 @@ def _header_from_tokens(tokens: Sequence[n.Token]) -> _Inputs:
     inputs = _Inputs("to")
     for token in tokens:
         if isinstance(token, n.Variable):
-            inputs.add(token.name, token.name, None, (), token)
+            inputs.add(f":{token.name}", token.name, None, (), token)
         elif isinstance(token, n.Number):
             inputs.add(token.value, None, None, (), token)
         elif (

@@ -76,6 +76,8 @@ def writable(value: tuple) -> bool:
             pending.extend((child, depth + 1) for child in item)
         elif type(item) is float and not math.isfinite(item):
             return False
+        elif type(item) not in (str, int, float):
+            return False  # an array: only the object itself will do
         else:
             size += len(item) if type(item) is str else 1
         if size > CONSTANT_TEXT:

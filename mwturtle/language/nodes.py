@@ -26,6 +26,13 @@ class Number(Token):
 
 
 @dataclass(frozen=True, slots=True)
+class Constant(Token):
+    """A value that has no text to read again: an array in a list run at run time."""
+
+    value: Value = ""
+
+
+@dataclass(frozen=True, slots=True)
 class Word(Token):
     """A bare word: a procedure name, or `to`/`end`."""
 

@@ -19,7 +19,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 
 from ..errors import LogoError
 from . import nodes as n
-from .values import Value, list_word, parse_number
+from .values import Array, Value, list_word, parse_number
 
 _PARSER = Lark(
     (Path(__file__).parent / "grammar.lark").read_text(encoding="utf-8"),
@@ -208,6 +208,8 @@ def tokens_of_value(value: tuple) -> list[n.Token]:
             )
         elif type(item) is int or type(item) is float:
             tokens.append(n.Number(value=item, line=0, column=0))
+        elif type(item) is Array:
+            tokens.append(n.Constant(value=item, line=0, column=0))  # the same array object
         else:
             tokens.extend(_word_tokens(str(item)))
     return tokens

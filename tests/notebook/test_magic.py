@@ -223,3 +223,13 @@ def test_a_turtle_gone_to_infinity_is_a_logo_error_in_the_cell(shell: Interactiv
     assert "Traceback" not in captured.stderr and "UsageError" not in captured.stderr
     captured = run(shell, "--quiet", "setvelocity [1 0] print xcor")
     assert captured.stdout == "0\n"
+
+
+def test_an_error_in_a_procedure_shows_its_line_in_the_cell_that_defined_it(
+    shell: InteractiveShell,
+) -> None:
+    run(shell, "--quiet", 'print "setup\n\nto hop [:n 1]\n  fd :n\n  fd :nothing\nend')
+    run(shell, "--quiet", 'print "another cell')
+    captured = run(shell, "--quiet", "hop")
+    lines = captured.stderr.splitlines()
+    assert lines[:2] == ["nothing has no value in hop", "line 5:   fd :nothing"]
