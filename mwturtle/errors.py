@@ -19,6 +19,8 @@ MESSAGES: dict[str, str] = {
     "didnt_output": "{name} didn't output to {caller}",
     "unexpected_close_bracket": "unexpected ']'",
     "missing_close_bracket": "missing ']'",
+    "unexpected_close_brace": "unexpected '}}'",  # braces doubled: a format string
+    "missing_close_brace": "missing '}}'",
     "unexpected_close_paren": "unexpected ')'",
     "missing_close_paren": "missing ')'",
     "unexpected_infix": "not enough inputs to {name}",

@@ -40,7 +40,7 @@ from .nesting import (
 )
 from .sourcemap import Expr, FunctionBuilder, build
 from .treeify import Arity, treeify
-from .values import show_form
+from .values import Array, show_form
 
 # The Python function behind each infix operator; comparisons also have a bool form.
 OPERATORS = {
@@ -394,8 +394,10 @@ class Compiler:
             return repr(value) if finite else f"float({str(value)!r})"
         if type(value) is str and len(value) > CONSTANT_TEXT:
             return bind(fb, "c", value)
+        if literal.written_array and isinstance(value, Array):
+            return bind(fb, "c", value.copy) + "()"  # a new array each time, as UCBLogo
         if type(value) not in (str, int):
-            return bind(fb, "c", value)  # an array: the object itself, never a copy
+            return bind(fb, "c", value)  # an array in a list built at run time: that object
         return ascii(value)
 
     def operator(self, fb: FunctionBuilder, context: Context, tree: n.Operator) -> Expr:

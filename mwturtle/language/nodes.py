@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from .values import Value
+from .values import Array, Value
 
 
 @dataclass(frozen=True, slots=True)
@@ -89,6 +89,13 @@ class ListLiteral(Token):
     items: tuple[Token, ...] = ()
 
 
+@dataclass(frozen=True, slots=True)
+class ArrayLiteral(Token):
+    """`{ ... }`: the array made when the text is read (one object, as UCBLogo makes it)."""
+
+    value: Array = field(default_factory=lambda: Array([]))
+
+
 # --- trees, made by treeify -------------------------------------------------------------
 
 
@@ -96,6 +103,7 @@ class ListLiteral(Token):
 class Literal(Token):
     value: Value = ""
     list_source: ListLiteral | None = None  # the tokens of a literal list, to compile inline
+    written_array: bool = False  # `{a b}` in the text: a new copy each time it runs
 
 
 @dataclass(frozen=True, slots=True)

@@ -48,18 +48,21 @@ def _bracket_error(error: UnexpectedInput, text: str) -> LogoError:
     if isinstance(error, UnexpectedEOF) or (
         isinstance(error, UnexpectedToken) and error.token.type == "$END"
     ):
-        line, column = _unclosed_bracket(text)
-        return LogoError("missing_close_bracket", line=line, column=column)
+        line, column, kind = _unclosed_bracket(text)
+        return LogoError(kind, line=line, column=column)
     if isinstance(error, UnexpectedToken) and error.token.type == "RSQB":
         return LogoError("unexpected_close_bracket", line=line, column=column)
+    if isinstance(error, UnexpectedToken) and error.token.type in ("RBRACE", "ARRAY_ORIGIN"):
+        return LogoError("unexpected_close_brace", line=line, column=column)
     if isinstance(error, UnexpectedCharacters):
         return LogoError("custom", text=f"can't read {error.char!r}", line=line, column=column)
     return LogoError("custom", text="can't read this line", line=line, column=column)
 
 
-def _unclosed_bracket(text: str) -> tuple[int, int]:
-    """Gives the line and column of the first `[` that is never closed."""
-    open_at: list[tuple[int, int]] = []
+def _unclosed_bracket(text: str) -> tuple[int, int, str]:
+    """Gives the line and column of the first `[` or `{` that is never closed, and the error's
+    kind."""
+    open_at: list[tuple[int, int, str]] = []
     line, column, in_comment = 1, 0, False
     for char in text:
         column += 1
@@ -69,11 +72,12 @@ def _unclosed_bracket(text: str) -> tuple[int, int]:
             continue
         elif char == ";":
             in_comment = True
-        elif char == "[":
-            open_at.append((line, column))
-        elif char == "]" and open_at:
+        elif char in "[{":
+            kind = "missing_close_bracket" if char == "[" else "missing_close_brace"
+            open_at.append((line, column, kind))
+        elif char in "]}" and open_at:
             open_at.pop()
-    return open_at[0] if open_at else (line, column)
+    return open_at[0] if open_at else (line, column, "missing_close_bracket")
 
 
 def _convert(children: list, text: str) -> list[n.Token]:
@@ -94,14 +98,16 @@ def _convert(children: list, text: str) -> list[n.Token]:
                         line=getattr(opening, "line", None),
                         column=getattr(opening, "column", None),
                     )
-                stack.append((child, iter(child.children[1:-1]), []))
+                closing = -2 if _has_origin(child) else -1  # `{...}@0`: the origin last
+                stack.append((child, iter(child.children[1:closing]), []))
                 break
             tokens.append(_token(child))
         else:
             stack.pop()
             if tree is None:
                 return tokens
-            stack[-1][2].append(_list_literal(tree, tokens, text))
+            literal = _list_literal if tree.data == "list" else _array_literal
+            stack[-1][2].append(literal(tree, tokens, text))
 
 
 def _where(tok: LarkToken) -> dict:
@@ -151,6 +157,20 @@ def _list_literal(tree: Tree, inner: list[n.Token], text: str) -> n.ListLiteral:
     )
 
 
+def _has_origin(tree: Tree) -> bool:
+    last = tree.children[-1]
+    return isinstance(last, LarkToken) and last.type == "ARRAY_ORIGIN"
+
+
+def _array_literal(tree: Tree, inner: list[n.Token], text: str) -> n.ArrayLiteral:
+    opening, closing = tree.children[0], tree.children[-1]
+    assert isinstance(opening, LarkToken) and isinstance(closing, LarkToken)
+    origin = int(str(closing)[1:]) if _has_origin(tree) else 1
+    items = [t for t in inner if not isinstance(t, n.Newline)]
+    array = Array(list(_list_value(items, text)), origin)
+    return n.ArrayLiteral(value=array, **{**_where(opening), "end": closing.end_pos})
+
+
 def _list_value(items: list[n.Token], text: str) -> tuple:
     """Rebuild the list's words: tokens with no space between them form one word."""
     words: list[Value] = []
@@ -159,7 +179,7 @@ def _list_value(items: list[n.Token], text: str) -> tuple:
     for item in [*items, None]:
         adjacent = (
             item is not None
-            and not isinstance(item, n.ListLiteral)
+            and not isinstance(item, (n.ListLiteral, n.ArrayLiteral))
             and run_end is not None
             and run_end.end == item.start
         )
@@ -170,7 +190,7 @@ def _list_value(items: list[n.Token], text: str) -> tuple:
             raw = text[run_start.start : run_end.end]
             words.append(list_word(raw) if raw == unescape(raw) else unescape(raw))
             run_start = run_end = None
-        if isinstance(item, n.ListLiteral):
+        if isinstance(item, (n.ListLiteral, n.ArrayLiteral)):
             words.append(item.value)
         elif item is not None:
             run_start = run_end = item

@@ -160,6 +160,8 @@ class _Treeifier:
             # subtraction with nothing before it (`print - 3` lacks an input).
             raise _fault(token, "not_enough_inputs", name=caller)
         self.take()
+        if isinstance(token, n.ArrayLiteral):
+            return n.Literal(value=token.value, written_array=True, **_at(token))
         if isinstance(token, (n.Number, n.Constant)):
             return n.Literal(value=token.value, **_at(token))
         if isinstance(token, n.Quoted):

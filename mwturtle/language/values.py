@@ -32,6 +32,12 @@ class Array:
     def __repr__(self) -> str:
         return f"Array({self.items!r}, origin={self.origin})"
 
+    def copy(self) -> Array:
+        """A new array with the same items (arrays among them copied too): what `{a b}`
+        written in the text gives each time it runs, as in UCBLogo."""
+        return Array([item.copy() if item.__class__ is Array else item for item in self.items],
+                     self.origin)
+
 
 Value: TypeAlias = str | int | float | tuple | Array
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from mwturtle import Project
+import pytest
+
+from mwturtle import LogoError, Project
 from mwturtle.language.values import Array, equal, format_value
 
 
@@ -30,3 +32,16 @@ show :y
 def test_a_changed_array_shows_its_change_wherever_it_is() -> None:
     source = 'make "a listtoarray [1 2]\nmake "l (list :a :a)\nsetitem 1 :a "z\nshow :l'
     assert Project().run(source) == "[{z 2} {z 2}]\n"
+
+
+def test_braces_in_the_text_make_a_new_array_each_time_they_run() -> None:
+    source = "repeat 2 [make \"y {1 {2}}@0 setitem 0 :y repcount show :y]\nshow item 1 :y"
+    assert Project().run(source) == "{1 {2}}\n{2 {2}}\n{2}\n"
+
+
+def test_unbalanced_braces_are_reading_errors() -> None:
+    for source, message, column in [("show {a b", "missing '}'", 6),
+                                    ("show a b}", "unexpected '}'", 9)]:
+        with pytest.raises(LogoError) as caught:
+            Project().run(source)
+        assert (caught.value.message, caught.value.column) == (message, column)
