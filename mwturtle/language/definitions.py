@@ -146,11 +146,14 @@ def split_definitions(
     instructions: list[n.Token] = []
     index = 0
     at_line_start = True
+    lines: list[str] | None = None
     while index < len(tokens):
         token = tokens[index]
         if at_line_start and isinstance(token, n.Word) and token.name == "to":
             try:
-                definition, index = _definition(tokens, index, text)
+                if lines is None:  # split once per cell, only when it defines something
+                    lines = [line.removesuffix("\r") for line in text.split("\n")]
+                definition, index = _definition(tokens, index, lines if text else None)
             except LogoError as error:
                 return definitions, instructions, error
             definitions.append(definition)
@@ -298,7 +301,9 @@ def from_lists(name: str, value: Value) -> Definition:
 # --- `to ... end` ---------------------------------------------------------------------------
 
 
-def _definition(tokens: Sequence[n.Token], index: int, text: str) -> tuple[Definition, int]:
+def _definition(
+    tokens: Sequence[n.Token], index: int, lines: list[str] | None
+) -> tuple[Definition, int]:
     to_word = tokens[index]
     index += 1
     header: list[n.Token] = []
@@ -316,10 +321,8 @@ def _definition(tokens: Sequence[n.Token], index: int, text: str) -> tuple[Defin
         token = tokens[index]
         if at_line_start and isinstance(token, n.Word) and token.name == "end":
             index += 1
-            lines = text.splitlines()[to_word.line - 1 : token.line]
-            definition = inputs.definition(
-                name_token.name, tuple(body), to_word, source=tuple(lines) if text else None
-            )
+            source = None if lines is None else tuple(lines[to_word.line - 1 : token.line])
+            definition = inputs.definition(name_token.name, tuple(body), to_word, source=source)
             return definition, index
         if at_line_start and isinstance(token, n.Word) and token.name == "to":
             break
