@@ -43,10 +43,17 @@ class Case:
         return replace(self, source=source)
 
 
+# Primitives that write files where the run stands: a fuzz run must not litter its folder
+# (`load` stays: a missing file is one more error to report well).
+WRITES_FILES = frozenset({"save"})
+
+
 @functools.cache
 def table() -> dict[str, Primitive]:
-    """The whole primitive table, the language's and the world's, by every name."""
-    return {**all_primitives(), **world_primitives()}
+    """The whole primitive table, the language's and the world's, by every name (but those
+    that write files)."""
+    every = {**all_primitives(), **world_primitives()}
+    return {name: entry for name, entry in every.items() if name not in WRITES_FILES}
 
 
 def reporters() -> list[str]:
