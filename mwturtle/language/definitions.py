@@ -275,9 +275,9 @@ def _header_from_tokens(tokens: Sequence[n.Token]) -> _Inputs:
         elif (
             isinstance(token, n.ListLiteral)
             and token.items
-            and isinstance(token.items[0], n.Variable)
+            and isinstance(token.items[0], (n.Variable, n.Word))  # `[a 6]` too, as UCBLogo
         ):
-            name = token.items[0].name
+            name = getattr(token.items[0], "name", "")
             inputs.add(token.value, name, token.value[1:], token.items[1:], token)
         else:
             raise inputs.refuse(_token_value(token), token)
