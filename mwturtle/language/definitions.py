@@ -166,17 +166,29 @@ def split_definitions(
 
 
 def split_after(tokens: Sequence[n.Token], words: frozenset[str]) -> list[list[n.Token]]:
-    """Splits instructions after each line that holds one of `words` (outside lists)."""
+    """Splits instructions after each line that holds one of `words` (in its lists too:
+    `if :new [define ...]`)."""
     parts: list[list[n.Token]] = [[]]
     seen = False
     for token in tokens:
         parts[-1].append(token)
-        if isinstance(token, n.Word) and token.name in words:
+        if not seen and _holds_word(token, words):
             seen = True
         elif isinstance(token, n.Newline) and seen:
             parts.append([])
             seen = False
     return [part for part in parts if part] or [[]]
+
+
+def _holds_word(token: n.Token, words: frozenset[str]) -> bool:
+    pending = [token]  # no recursion: lists may nest thousands deep
+    while pending:
+        item = pending.pop()
+        if isinstance(item, n.Word) and item.name in words:
+            return True
+        if isinstance(item, n.ListLiteral):
+            pending.extend(item.items)
+    return False
 
 
 # --- the input list -------------------------------------------------------------------------

@@ -130,3 +130,8 @@ def test_a_close_paren_with_no_open_one_is_unexpected() -> None:
     assert error_of("show )").message == "unexpected ')'"
     assert error_of("print sum 1 )").message == "unexpected ')'"
     assert error_of("(print sum 1)").message == "not enough inputs to sum"
+
+
+def test_a_define_inside_a_list_is_seen_by_the_lines_after_it() -> None:
+    source = 'make "new "true\nif :new [define "g [[x] [print :x * 2]]]\ng 4'
+    assert run(source) == "8\n"
