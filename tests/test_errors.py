@@ -95,7 +95,13 @@ def test_keyboard_interrupt_stops_a_runaway_cell_and_keeps_the_project() -> None
 
 # --- any text: output or a LogoError, nothing else, no hang ----------------------------------
 
-WORDS = [*sorted(all_primitives()), "to", "end", "f", "x", "10", "-3", "1e3", "0", "true"]
+# Left out: `save` writes files where the test runs; the others erase what the property then
+# checks survives (`f` and `:x`), on purpose, not by an error.
+LEFT_OUT = {"save", "erase", "er", "erall", "erps", "erns"}
+WORDS = [
+    *sorted(set(all_primitives()) - LEFT_OUT), "to", "end", "f", "x", "10", "-3", "1e3", "0",
+    "true",
+]
 PIECES = st.one_of(
     st.sampled_from(WORDS),
     st.sampled_from(['"a', ":x", "[", "]", "(", ")", "+", "-", "*", "/", "=", "<", ">", "<=",
