@@ -20,7 +20,12 @@ from ..errors import LogoError, hint
 from ..language import forms  # noqa: F401 - registers the inline control forms
 from ..language import nodes as n
 from ..language.compiler import Compiler
-from ..language.definitions import Definition, split_definitions
+from ..language.definitions import (
+    CHANGES_PROCEDURES,
+    Definition,
+    split_after,
+    split_definitions,
+)
 from ..language.interface import (
     Environment,
     OutputSignal,
@@ -62,8 +67,7 @@ class Procedure:
 
     @property
     def arity(self) -> Arity:
-        count = len(self.definition.inputs)
-        return Arity(count, count, count)
+        return self.definition.arity
 
 
 class Interpreter(Environment, Generic[WorldT]):
@@ -81,6 +85,8 @@ class Interpreter(Environment, Generic[WorldT]):
     ) -> None:
         self.primitives: dict[str, Primitive] = {**all_primitives(), **(extra_primitives or {})}
         self.procedures: dict[str, Procedure] = {}
+        # What `bury` hides from the workspace commands: procedure names, `:name`s.
+        self.buried: set[str] = set()
         self.variables = Variables()
         self.random = random.Random(seed)
         self.repcount = -1
@@ -146,7 +152,10 @@ class Interpreter(Environment, Generic[WorldT]):
     def _compile_on_first_call(self, name: str) -> Callable[..., Any]:
         def first_call(*arguments: Any) -> Any:
             definition = self.procedures[name].definition
-            function = self.compiler.compile_procedure(name, definition.inputs, definition.body)
+            function = self.compiler.compile_procedure(
+                name, definition.inputs, definition.body,
+                optional=definition.optional, rest=definition.rest,
+            )
             self.namespace[python_name("U_", name)] = function
             return function(*arguments)
 
@@ -158,7 +167,8 @@ class Interpreter(Environment, Generic[WorldT]):
         def first_call(*arguments: Any) -> Any:
             definition = self.procedures[name].definition
             function = self.compiler.compile_procedure(
-                name, definition.inputs, definition.body, generator=True
+                name, definition.inputs, definition.body, generator=True,
+                optional=definition.optional, rest=definition.rest,
             )
             self.namespace[python_name("G_", name)] = function
             return function(*arguments)
@@ -199,8 +209,9 @@ class Interpreter(Environment, Generic[WorldT]):
         calls = {}
         for name, procedure in self.procedures.items():
             definition = procedure.definition
-            local_names = frozenset(definition.inputs)
-            calls[name] = self._calls_in_place(definition.body, local_names)
+            local_names = frozenset(definition.names)
+            defaults = [token for input_ in definition.optional for token in input_.tokens]
+            calls[name] = self._calls_in_place([*defaults, *definition.body], local_names)
         waiting = {
             name for name, called in calls.items()
             if "wait" in called or RUNS_A_BUILT_LIST in called
@@ -217,15 +228,32 @@ class Interpreter(Environment, Generic[WorldT]):
     def define(self, definition: Definition, *, start_generation: bool = True) -> None:
         """Adds or replaces a procedure; primitives cannot be redefined."""
         if definition.name in self.primitives:
-            raise LogoError(
-                "is_primitive",
-                name=definition.name,
-                line=definition.line,
-                column=definition.column,
-            )
+            line = definition.line or None  # 0 when `define` made it: the caller's place
+            column = definition.column if line else None
+            raise LogoError("is_primitive", name=definition.name, line=line, column=column)
         self.procedures[definition.name] = Procedure(definition)
         if start_generation:
             self._new_generation()
+
+    def undefine(self, name: str) -> None:
+        """Forgets a procedure (`erase`); code compiled before that calls it says it is not
+        known."""
+        del self.procedures[name]
+        self.buried.discard(name)
+
+        def erased(*_arguments: Any) -> None:
+            raise LogoError("dont_know", name=name)
+
+        self.namespace[python_name("U_", name)] = erased
+        self.namespace[python_name("G_", name)] = erased
+        self._new_generation()
+
+    def procedure_text(self, name: str | None) -> str:
+        """The typed lines of a procedure at their place in the cell that defined it (so an
+        error's line number reads as there); empty for no such procedure or one `define`
+        made."""
+        procedure = self.procedures.get(name) if name else None
+        return procedure.definition.placed_text() if procedure is not None else ""
 
     # --- running -------------------------------------------------------------------------
 
@@ -311,9 +339,9 @@ class Interpreter(Environment, Generic[WorldT]):
         procedure = self.procedures.get(name)
         if procedure is None:
             raise LogoError("dont_know", name=name)
-        wanted = len(procedure.definition.inputs)  # a procedure takes a fixed number
-        if len(arguments) != wanted:
-            few = len(arguments) < wanted
+        arity = procedure.arity
+        if not arity.admits(len(arguments)):
+            few = len(arguments) < arity.minimum
             raise LogoError("not_enough_inputs" if few else "too_many_inputs", name=name)
         # Looked up at each call: the first call replaces the entry with the compiled code.
         return self.namespace[_procedure_key(name)](*arguments)
@@ -357,9 +385,13 @@ class Interpreter(Environment, Generic[WorldT]):
             raise
         return self.take_output()
 
+    def run_text(self, source: str) -> None:
+        """Runs Logo text as a cell inside the running one (`load`)."""
+        self._run_source(source)
+
     def _run_source(self, source: str) -> None:
         tokens = read(source)
-        definitions, instructions, definition_error = split_definitions(tokens)
+        definitions, instructions, definition_error = split_definitions(tokens, source)
         for definition in definitions:
             self.define(definition, start_generation=False)
         if definitions:
@@ -367,7 +399,10 @@ class Interpreter(Environment, Generic[WorldT]):
         if definition_error is not None:
             raise definition_error
         try:
-            self.check_result(self.compiler.compile_list(instructions, toplevel=True)())
+            # Compiled a part at a time when a line changes the procedure table (`define`):
+            # the lines after it are treeified with the new arities, as UCBLogo reads them.
+            for part in split_after(instructions, CHANGES_PROCEDURES):
+                self.check_result(self.compiler.compile_list(part, toplevel=True)())
         except ThrowSignal as thrown:
             if thrown.tag != TOPLEVEL_TAG:
                 raise

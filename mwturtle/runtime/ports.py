@@ -27,6 +27,8 @@ from .namespace import GeneratedCodeRuntime
 from .variables import Bindings, Variables
 
 if TYPE_CHECKING:
+    from ..language.definitions import Definition
+    from ..language.treeify import Arity
     from .interpreter import Procedure
     from .primitives import Primitive
     from .scheduler import Scheduler
@@ -80,6 +82,7 @@ class Runtime(GeneratedCodeRuntime, Protocol):
     generation: int
     interrupts: Interrupts
     procedures: dict[str, Procedure]
+    buried: set[str]  # the names `bury` hides from the workspace listings
     primitives: dict[str, Primitive]
     last_error: LogoError | None  # what `carefully` or `catch "error` caught last
     unread_error: LogoError | None  # the same, until `error` reads it
@@ -133,6 +136,22 @@ class Runtime(GeneratedCodeRuntime, Protocol):
 
     def list_position(self, value: tuple) -> tuple[int | None, int | None]:
         """Where a list was written (line, column of its first item), if it was."""
+        ...
+
+    def arity_of(self, name: str) -> Arity | None:
+        """How many inputs a primitive or procedure takes; None if there is none so named."""
+        ...
+
+    def define(self, definition: Definition, *, start_generation: bool = True) -> None:
+        """Adds or replaces a procedure (`define`, `copydef`)."""
+        ...
+
+    def undefine(self, name: str) -> None:
+        """Forgets a procedure (`erase`)."""
+        ...
+
+    def run_text(self, source: str) -> None:
+        """Runs Logo text as a cell inside the running one (`load`)."""
         ...
 
     def call_procedure(self, name: str, *arguments: Value) -> Value | None:
