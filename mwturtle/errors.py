@@ -109,6 +109,7 @@ UCBLOGO_CODES: dict[str, int] = {
     "didnt_output": 5,
     "not_enough_inputs": 6,
     "doesnt_like": 7,
+    "too_many_inputs": 8,
     "too_much_in_parens": 8,
     "dont_say": 9,
     "missing_close_paren": 10,

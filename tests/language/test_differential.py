@@ -914,6 +914,7 @@ def test_program(case_id: str, ucblogo_results, mwturtle_api) -> None:
 ERROR_NUMBER_DIFFERENCES: dict[str, tuple[int, int]] = {
     "prog-err_divide_by_zero": (4, 7),
     "prog-err_item_range": (4, 7),
+    "prog-err_array_item_range": (4, 7),
     "prog-err_quotient_zero": (4, 7),
     # UCBLogo: 9 for a value typed alone, 30 for a procedure's output nobody used.
     "prog-err_unused_output_of_procedure": (30, 9),
