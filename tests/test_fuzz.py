@@ -29,11 +29,8 @@ SAMPLE_GRACE = 30.0
 
 # Known defects the sample may find, by a pattern of their signature, each with its reason: a
 # finding that matches one makes its family xfail, naming it; any other finding fails. These
-# are what issue 9 still has open (the first depends on when the interrupt lands, so a
-# seeded sample meets it on some runs only); remove an entry when its fix lands.
+# are what issue 9 still has open; remove an entry when its fix lands.
 KNOWN_DEFECTS: dict[str, str] = {
-    r"^an input left in the global table after an interrupt":
-        "issue 9.5: an interrupt deep in a waiting recursion can leak a process's input",
     r"^recompute: different recording": "issue 9: reading the recording between two "
         "instructions of one tick flushes a frame that a recomputation replaces",
     r"^(run|recompute)( \(process\))?: unlocated: (its velocity|field)": "issue 9: errors of "

@@ -183,10 +183,15 @@ class Compiler:
             fb.emit("_saved = None")
         for index, variable in enumerate(inputs):
             fb.emit(f"if a{index} is None: _no_input({name!a}, {variable!a})")
-            if generator:
-                fb.emit(f"_saved.append(({variable!a}, V.get({variable!a}, _UNBOUND)))")
-            else:
+        if not generator:
+            # Every call first, then the bindings: an interrupt (taken at a call) must not
+            # find an input bound before the `try` that unbinds it.
+            for index, variable in enumerate(inputs):
                 fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
+        for index, variable in enumerate(inputs):
+            if generator:
+                # On the process's list before it is bound: whoever unwinds puts it back.
+                fb.emit(f"_saved.append(({variable!a}, V.get({variable!a}, _UNBOUND)))")
             fb.emit(f"V[{variable!a}] = a{index}")
         fb.emit("try:")
         fb.depth += 1
@@ -199,18 +204,7 @@ class Compiler:
         fb.emit("    return None")
         fb.emit("finally:")
         fb.depth += 1
-        if generator:
-            fb.emit("_restore(V, _saved, _mark)")
-        else:
-            if uses_locals:
-                fb.emit("_RT.local_frames.pop()")
-                fb.emit("_restore(V, _saved)")
-            # Restored last-bound first, so a name given twice ends with its outer value.
-            for index, variable in reversed(list(enumerate(inputs))):
-                fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
-                fb.emit(f"else: V[{variable!a}] = s{index}")
-            if not inputs and not uses_locals:
-                fb.emit("pass")
+        _emit_unbinding(fb, inputs, uses_locals=uses_locals, generator=generator)
         fb.depth -= 1
         return self.finish(fb, name, function_name)
 
@@ -496,6 +490,35 @@ class Compiler:
             return self.expression(fb, context, trees[0])
         finally:
             self._inline_nesting -= 1
+
+
+def _emit_unbinding(fb: FunctionBuilder, inputs: Sequence[str], *, uses_locals: bool,
+                    generator: bool) -> None:
+    """The `finally` of a procedure: puts back what its inputs and locals hid."""
+    if generator:
+        # Interrupt-safe as it is: what an interrupt leaves on the process's list, the
+        # caller's level or the scheduler puts back (runtime/variables.py `restore`).
+        fb.emit("_restore(V, _saved, _mark)")
+    elif inputs or uses_locals:
+        # Nobody else knows what this call hid: an interrupt waits until all is back
+        # (the count goes up with no call before it, a call being where one is taken).
+        fb.emit("_I = _RT.interrupts")
+        fb.emit("_I.holding += 1")
+        fb.emit("try:")
+        fb.depth += 1
+        if uses_locals:
+            fb.emit("_RT.local_frames.pop()")
+            fb.emit("_restore(V, _saved)")
+        # Restored last-bound first, so a name given twice ends with its outer value.
+        for index, variable in reversed(list(enumerate(inputs))):
+            fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
+            fb.emit(f"else: V[{variable!a}] = s{index}")
+        fb.depth -= 1
+        fb.emit("finally:")
+        fb.emit("    _I.holding -= 1")
+        fb.emit("if _I.pending and not _I.holding: _I.raise_pending()")
+    else:
+        fb.emit("pass")
 
 
 def _raise_fault(fault: n.Fault) -> str:

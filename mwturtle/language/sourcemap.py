@@ -52,6 +52,10 @@ class SourceMap:
     lines: dict[int, list[tuple[int, int, n.Token]]]
 
 
+# Dead entries are swept once the table is twice its live size and at least this big.
+SWEEP_AT_LEAST = 1024
+
+
 class _MapsByCode:
     """Source maps keyed weakly by the identity of generated code objects: a map lives as
     long as its function (a run list dropped from the interpreter's cache, a procedure
@@ -59,20 +63,25 @@ class _MapsByCode:
 
     By identity, not equality: two code objects compiled from the same text compare equal
     whatever their file names (two projects' `fd :x`), so a `WeakKeyDictionary` would give
-    one the other's map, and drop it when the other dies."""
+    one the other's map, and drop it when the other dies.
+
+    The maps of dead code are swept out as the table grows (it stays within twice its live
+    size), not by weakref callbacks: a callback is Python code run by the garbage collector,
+    and an interrupt raised there is swallowed by Python (runtime/interrupts.py)."""
 
     def __init__(self) -> None:
         self._maps: dict[int, tuple[weakref.ref[CodeType], SourceMap]] = {}
+        self._live_at_sweep = 0
 
     def __setitem__(self, code: CodeType, source_map: SourceMap) -> None:
-        key = id(code)
+        if len(self._maps) >= 2 * self._live_at_sweep + SWEEP_AT_LEAST:
+            self._sweep()
+        # A dead code's entry under the same id is replaced: ids are reused only once dead.
+        self._maps[id(code)] = (weakref.ref(code), source_map)
 
-        def forget(dead: weakref.ref[CodeType]) -> None:
-            entry = self._maps.get(key)
-            if entry is not None and entry[0] is dead:
-                del self._maps[key]
-
-        self._maps[key] = (weakref.ref(code, forget), source_map)
+    def _sweep(self) -> None:
+        self._maps = {key: entry for key, entry in self._maps.items() if entry[0]() is not None}
+        self._live_at_sweep = len(self._maps)
 
     def get(self, code: CodeType) -> SourceMap | None:
         entry = self._maps.get(id(code))
@@ -88,6 +97,8 @@ class _MapsByCode:
         return source_map
 
     def __len__(self) -> int:
+        """Gives how many maps of live code there are."""
+        self._sweep()
         return len(self._maps)
 
 

@@ -8,14 +8,26 @@ putting back what a stopped process bound. While Logo runs (`Interrupts.watching
 goes to a handler that raises at once, except inside `held()`, where it waits for the end
 of the section. The interpreter turns the interrupt into the "Stopped!" error in one place
 (`Interpreter.guarded`).
+
+The handler runs wherever Python is when the signal is taken, and that may be code the
+garbage collector runs: a weakref callback, a `__del__`, the `finally` of a dropped
+generator. Python swallows an exception raised there (it only reports it as "Exception
+ignored"), so the interrupt would be lost and the run go on. While Logo runs, such a
+swallowed interrupt is delivered again, to be raised where the run is.
 """
 
 from __future__ import annotations
 
+import _thread
 import signal
+import sys
 import threading
-from types import FrameType, TracebackType
+from types import FrameType
 from typing import Any
+
+# How long after Python swallowed an interrupt it is sent again (the garbage collector's
+# code that swallowed it is over by then; if not, it is sent once more).
+AGAIN_SECONDS = 0.002
 
 
 class Interrupts:
@@ -26,6 +38,8 @@ class Interrupts:
         self.pending = False
         self._watching = 0
         self._previous: Any = None
+        self._previous_unraisable: Any = None
+        self._in_hook = False
 
     def watching(self) -> _Watching:
         """Installs the handler for as long as Logo runs (nested uses are one)."""
@@ -40,11 +54,38 @@ class Interrupts:
         pending, self.pending = self.pending, False
         return pending
 
+    def raise_pending(self) -> None:
+        """Raises the interrupt that came during a section held by hand (generated code
+        counts `holding` itself: entering a `with` is a call, where an interrupt lands)."""
+        self.pending = False
+        raise KeyboardInterrupt
+
     def _handle(self, _signum: int, _frame: FrameType | None) -> None:
+        if self._watching and self._in_hook:
+            return  # it is being sent again already
         if self.holding and self._watching:
             self.pending = True
             return
         raise KeyboardInterrupt
+
+    def _unraisable(self, unraisable: Any) -> None:
+        """sys.unraisablehook while Logo runs: an interrupt Python swallowed is sent again.
+        From another thread, a moment later: sent from here, Python would take it here, in
+        the hook, and swallow it once more."""
+        if self._watching and issubclass(unraisable.exc_type, KeyboardInterrupt):
+            self._in_hook = True
+            try:
+                again = threading.Timer(AGAIN_SECONDS, self._send_again)
+                again.daemon = True
+                again.start()
+            finally:
+                self._in_hook = False
+            return
+        (self._previous_unraisable or sys.__unraisablehook__)(unraisable)
+
+    def _send_again(self) -> None:
+        if self._watching:  # not once the run is over
+            _thread.interrupt_main()
 
 
 class _Watching:
@@ -61,6 +102,8 @@ class _Watching:
                 previous = signal.signal(signal.SIGINT, interrupts._handle)
                 # A handler set from C reads as None: Python's own is put back then.
                 interrupts._previous = previous or signal.default_int_handler
+                interrupts._previous_unraisable = sys.unraisablehook
+                sys.unraisablehook = interrupts._unraisable
 
     def __exit__(self, *_exc: object) -> None:
         interrupts = self.interrupts
@@ -69,6 +112,8 @@ class _Watching:
             if interrupts._previous is not None:
                 signal.signal(signal.SIGINT, interrupts._previous)
                 interrupts._previous = None
+                sys.unraisablehook = interrupts._previous_unraisable
+                interrupts._previous_unraisable = None
             interrupts.holding, interrupts.pending = 0, False
 
 
@@ -79,13 +124,9 @@ class _Held:
     def __enter__(self) -> None:
         self.interrupts.holding += 1
 
-    def __exit__(
-        self,
-        kind: type[BaseException] | None,
-        _error: BaseException | None,
-        _traceback: TracebackType | None,
-    ) -> None:
+    def __exit__(self, *_exc: object) -> None:
         interrupts = self.interrupts
         interrupts.holding = max(0, interrupts.holding - 1)
-        if not interrupts.holding and kind is None and interrupts.take_pending():
+        # Raised even over an error leaving the section: the interrupt must not be lost.
+        if not interrupts.holding and interrupts.take_pending():
             raise KeyboardInterrupt

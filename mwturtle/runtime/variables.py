@@ -30,13 +30,18 @@ class Variables(dict):
 
 
 def restore(variables: Variables, saved: list[tuple[str, Any]], mark: int = 0) -> None:
-    """Puts back the values hidden by the bindings above `mark`, newest first."""
+    """Puts back the values hidden by the bindings above `mark`, newest first.
+
+    A binding leaves `saved` only once its value is back: an interrupt anywhere in here
+    leaves the rest on the list for whoever unwinds next (the caller's level, the
+    scheduler), and doing one again is harmless."""
     while len(saved) > mark:
-        name, value = saved.pop()
+        name, value = saved[-1]
         if value is UNBOUND:
             variables.pop(name, None)
         else:
             variables[name] = value
+        del saved[-1]
 
 
 def make_local(variables: Variables, saved: list[tuple[str, Any]], name: str) -> None:

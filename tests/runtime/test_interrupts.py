@@ -9,22 +9,28 @@ the kernel's interrupt does; one case sends a real SIGINT to a subprocess.
 from __future__ import annotations
 
 import _thread
+import dis
 import os
 import signal
 import subprocess
 import sys
 import textwrap
 import threading
+import weakref
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from types import CodeType, FrameType
+from typing import Any
 
 import pytest
 
+import mwturtle
 from mwturtle import Project
 from mwturtle.errors import LogoError
 
 ROOT = Path(__file__).parents[2]
+RUNTIME = str(Path(mwturtle.__file__).parent / "runtime")
 WALK = 'make "k 5\nto walk :k\nfd 1\nwait 0\nwalk :k + 1\nend\nnewturtle "ant\nlaunch [walk 0]'
 
 
@@ -81,11 +87,6 @@ def test_the_recomputation_of_an_interrupted_run_stops_its_processes_too() -> No
     assert project.run("print :k") == "5\n"
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="issue 9.5, open: an interrupt that lands while a long cell is read is sometimes "
-    "lost (a second one stops the run; before the repeated interrupts this test hung)",
-)
 def test_an_interrupt_while_a_long_cell_is_read_is_logged_and_not_replayed() -> None:
     project = Project()
     project.run("newturtle \"ant")
@@ -130,3 +131,118 @@ def test_a_real_sigint_to_a_kernel_like_process_stops_the_run_cleanly() -> None:
     output, errors = child.communicate()
     assert child.returncode == 0, errors
     assert output == "stopped\nTrue False\n5\n42\n"
+
+
+# --- an interrupt placed at a chosen point -----------------------------------------------
+# Python takes a signal at a call or a backward jump. Tracing every instruction of the
+# generated code and of the runtime (variables, trampoline, scheduler), the interrupt is
+# delivered, through the interpreter's own handler, at the n-th such point of a run: each
+# point in turn, so none depends on timing.
+
+_LANDINGS: dict[CodeType, frozenset[int]] = {}
+UNWINDING = ("variables.py", "trampoline.py", "scheduler.py")
+
+
+def _landings(code: CodeType) -> frozenset[int]:
+    if code not in _LANDINGS:
+        _LANDINGS[code] = frozenset(
+            instruction.offset for instruction in dis.get_instructions(code)
+            if instruction.opname.startswith("CALL") or instruction.opname == "JUMP_BACKWARD"
+        )
+    return _LANDINGS[code]
+
+
+def _traced(code: CodeType) -> bool:
+    name = code.co_filename
+    return name.startswith("<logo:") or (
+        name.startswith(RUNTIME) and name.endswith(UNWINDING)
+    )
+
+
+def run_interrupted_at(project: Project, source: str, ticks: int, point: int) -> tuple[str, int]:
+    """Runs `source` with an interrupt at landing point `point` (counted from 0): gives how
+    the run ended ("ok" when it has fewer points) and how many points it passed."""
+    interrupts = project.interpreter.interrupts
+    passed = 0
+
+    def each_instruction(frame: FrameType, event: str, _arg: Any) -> Any:
+        nonlocal passed
+        if event == "opcode" and passed <= point and frame.f_lasti in _landings(frame.f_code):
+            passed += 1
+            if passed == point + 1:
+                interrupts._handle(signal.SIGINT, frame)  # raises, or waits if held
+        return each_instruction
+
+    def each_call(frame: FrameType, _event: str, _arg: Any) -> Any:
+        if passed > point or not _traced(frame.f_code):
+            return None
+        frame.f_trace_opcodes = True
+        return each_instruction
+
+    sys.settrace(each_call)
+    try:
+        project.run(source, ticks=ticks)
+        ended = "ok"
+    except LogoError as error:
+        ended = error.kind
+    finally:
+        sys.settrace(None)
+    return ended, passed
+
+
+PLAIN = (
+    'make "k 5\nto f :n :m\nlocal "z make "z :n\nif :n < 1 [output :m]\n'
+    "output f :n - 1 :m + 1\nend"
+)
+WAITING = (
+    'make "k 5\nto g :n\nif :n < 1 [stop]\ng :n - 1\nwait 1\nend\n'
+    'to h :n\nfd 1\nwait 0\nh :n + 1\nend\nnewturtle "t'
+)
+
+
+@pytest.mark.parametrize(("definitions", "source", "ticks"), [
+    (PLAIN, "print f 3 0", 0),  # plain procedures: inputs and a local, returning
+    (WAITING, "launch [forever [g 2]] launch [h 0]", 5),  # in processes, suspended too
+])
+def test_an_interrupt_at_any_point_of_the_calls_leaves_no_local(
+    definitions: str, source: str, ticks: int
+) -> None:
+    def ready() -> Project:
+        project = Project()
+        project.run(definitions)
+        return project
+
+    _, points = run_interrupted_at(ready(), source, ticks, 10**9)
+    assert points > 40
+    for point in range(points):
+        project = ready()
+        ended, _ = run_interrupted_at(project, source, ticks, point)
+        entry = project.log[-1]
+        assert (ended, entry.interrupted) == ("stopped", True), point
+        for name in ("n", "m", "z"):
+            assert project.run(f'print name? "{name}') == "false\n", (point, name)
+        assert project.run("print :k") == "5\n"
+        assert not project.page.scheduler.alive
+
+
+def test_an_interrupt_python_swallows_is_delivered_again() -> None:
+    """Python drops an exception raised in code the garbage collector runs (here a weakref
+    callback): the interrupt landing there is sent again, and stops the run."""
+    project = Project()
+    interrupts = project.interpreter.interrupts
+
+    class Dying:
+        pass
+
+    def dies(_reference: Any) -> None:
+        interrupts._handle(signal.SIGINT, None)  # as if the signal were taken right here
+
+    def drop_one() -> None:
+        dying = Dying()
+        keep.append(weakref.ref(dying, dies))
+        del dying  # its callback runs now, and the interrupt raised in it is swallowed
+
+    keep: list[Any] = []
+    with pytest.raises(LogoError) as caught:  # lost, the long loop would end and return
+        project.interpreter.guarded(lambda: (drop_one(), [None for _ in range(10**7)]))
+    assert caught.value.kind == "stopped"
