@@ -83,6 +83,12 @@ class Columns:
             raise IndexError(row)
         return self._blocks[name][row].item()
 
+    def drop_back(self, count: int) -> None:
+        """Forget the last `count` rows (into fresh blocks: the rows handed out stay)."""
+        if count > 0:
+            self.length = max(0, self.length - count)
+            self._reallocate(self.capacity, 0)
+
     def drop_front(self, count: int) -> None:
         """Forget the first `count` rows, keeping the capacity."""
         if count > 0:

@@ -328,6 +328,7 @@ class Recording:
         self._checked_turtles(row["turtle"])
         if len(set(turtles.tolist())) != count:
             raise ValueError("a turtle appears twice in one frame")
+        self._replace_frame_of(tick)
         self._last_tick = tick
         if self._same_as_latest_frame(row):
             return False
@@ -379,6 +380,7 @@ class Recording:
             self._segments.extend(segment_count, segment_columns)
         if row_count:
             frame_ticks = frame_columns["tick"]
+            self._replace_frame_of(int(frame_ticks[0]))
             boundaries = np.flatnonzero(np.diff(frame_ticks)) + 1
             starts = np.concatenate(([0], boundaries))
             base = self._dropped_rows + self._rows.length
@@ -430,6 +432,25 @@ class Recording:
                     frames["size"][rows],
                     frames["color"][rows],
                 )
+
+    def _replace_frame_of(self, tick: int) -> None:
+        """One frame a tick: a frame for the tick of the last one stored replaces it (a
+        page writes out a tick still running when its recording is read)."""
+        last = self._frames.length - 1
+        if last < 0 or self._frame_tick(last) != tick:
+            return
+        start, stop = self._row_range(last)
+        self._frames.drop_back(1)
+        self._rows.drop_back(stop - start)
+        self._latest_x[:] = np.nan
+        self._latest_y[:] = np.nan
+        if last > 0:  # moves start from the frame now latest, until the new one comes
+            start, stop = self._row_range(last - 1)
+            self._remember_latest_frame(
+                self._rows.column("turtle", start, stop).astype(np.int64),
+                self._rows.column("x", start, stop),
+                self._rows.column("y", start, stop),
+            )
 
     def _remember_latest_frame(
         self, turtles: NDArray, x: NDArray, y: NDArray, first_row: int = 0

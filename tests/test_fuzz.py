@@ -31,8 +31,6 @@ SAMPLE_GRACE = 30.0
 # finding that matches one makes its family xfail, naming it; any other finding fails. These
 # are what issue 9 still has open; remove an entry when its fix lands.
 KNOWN_DEFECTS: dict[str, str] = {
-    r"^recompute: different recording": "issue 9: reading the recording between two "
-        "instructions of one tick flushes a frame that a recomputation replaces",
     r"^(run|recompute)( \(process\))?: unlocated: (its velocity|field)": "issue 9: errors of "
         "the dynamics step name the turtle and the tick but no line",
 }

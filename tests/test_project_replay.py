@@ -249,3 +249,16 @@ def test_initial_values_merge_field_by_field() -> None:
     values = InitialValues(velocity=(1.0, 2.0)).merged(InitialValues(mass=3.0))
     assert values == InitialValues(velocity=(1.0, 2.0), mass=3.0)
     assert values.merged(InitialValues(velocity=(0.0, 0.0))).velocity == (0.0, 0.0)
+
+
+def test_reading_the_recording_between_two_cells_of_one_tick_leaves_one_frame() -> None:
+    """The widget reads the recording (which writes out what the page held) between two
+    cells; the second cell's frame of that tick replaces the first's, as it does when
+    nothing read in between: the recomputation makes the same bytes."""
+    project = Project()
+    project.run('newturtle "t pd forever [fd 1 rt 1]', ticks=5)
+    assert project.page.recording.frame_count > 0  # read mid-tick: written out
+    project.run("fd 10", ticks=3)
+    read_between = project.page.recording.to_bytes()
+    project.recompute()
+    assert project.page.recording.to_bytes() == read_between

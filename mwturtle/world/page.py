@@ -354,7 +354,8 @@ class Page:
             return
         self._last_state = state_tuple
         tick = self.tick
-        # One frame a tick: a second note within a tick replaces the rows still held.
+        # One frame a tick: a second note within a tick replaces the rows still held (or,
+        # once the recording was read and they were written out, the recording's own).
         while self._frames and self._frames[-1][0] == tick:
             self._frames.pop()
         self._frames.extend((tick, *row) for row in state)
