@@ -29,11 +29,8 @@ SAMPLE_GRACE = 30.0
 
 # Known defects the sample may find, by a pattern of their signature, each with its reason: a
 # finding that matches one makes its family xfail, naming it; any other finding fails. These
-# are what issue 9 still has open; remove an entry when its fix lands.
-KNOWN_DEFECTS: dict[str, str] = {
-    r"^(run|recompute)( \(process\))?: unlocated: (its velocity|field)": "issue 9: errors of "
-        "the dynamics step name the turtle and the tick but no line",
-}
+# are what issue 9 still has open (none, now); remove an entry when its fix lands.
+KNOWN_DEFECTS: dict[str, str] = {}
 
 
 def known(signature: str) -> str | None:

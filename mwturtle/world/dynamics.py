@@ -31,15 +31,18 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from ..errors import LogoError
+from ..language import nodes as n
 from ..language.values import Value, as_number, quoted_form
 
 if TYPE_CHECKING:
+    from ..language.definitions import Definition
     from .page import Page
     from .turtle import Turtle
 
 INTEGRATORS = ("euler", "verlet", "rk4")
 MAX_SUBSTEPS = 1000
 FIELD = "field"
+OUTPUT_WORDS = ("output", "op")
 ZERO = (0.0, 0.0)
 # What a move of the dynamics step is "by", in the error of a turtle sent out of reach.
 BY_VELOCITY, BY_FIELD = "its velocity", "the field"
@@ -126,6 +129,8 @@ class Dynamics:
         except LogoError as error:
             if error.kind != "stopped" and field is not None:
                 self.failed_field = field.definition
+                # The field's fault (a bad output, a move out of reach): where it outputs.
+                error.locate(*_output_place(field.definition), FIELD)
             raise
 
     def _step(self, page: Page) -> None:
@@ -166,11 +171,15 @@ class Dynamics:
         procedure = self.runtime.procedures.get(FIELD)
         if procedure is None:
             return False
-        if procedure.definition.inputs:
+        definition = procedure.definition
+        if definition.inputs:
             raise LogoError(
                 "custom",
                 text="field must take no inputs: it is called for each turtle, that turtle"
                 " current (who), and outputs its acceleration [ax ay]",
+                line=definition.line,
+                column=definition.column,
+                procedure=FIELD,
             )
         return True
 
@@ -312,6 +321,22 @@ def _acceleration(value: Value | None, turtle: Turtle, tick: int) -> Vector:
         tick=tick,
         value=value,
     )
+
+
+def _output_place(definition: Definition) -> tuple[int, int]:
+    """Gives where `field` outputs: its one `output` instruction, else (none, or several
+    and which one ran is not known) its `to` line."""
+    outputs = []
+    tokens = list(definition.body)
+    while tokens:
+        token = tokens.pop()
+        if isinstance(token, n.ListLiteral):
+            tokens.extend(token.items)
+        elif isinstance(token, n.Word) and token.name.lower() in OUTPUT_WORDS:
+            outputs.append(token)
+    if len(outputs) == 1:
+        return outputs[0].line, outputs[0].column
+    return definition.line, definition.column
 
 
 def _field_failed(error: LogoError, turtle: Turtle, tick: int) -> LogoError:

@@ -258,6 +258,9 @@ class Page:
                 "custom",
                 text=f"{by} would take {turtle.name} across the page more than "
                 f"{MOST_CROSSINGS} times (wrap)",
+                name=by,
+                turtle=turtle.name,
+                tick=self.tick,
             )
 
     def check_position(self, turtle: Turtle, by: str) -> None:

@@ -1,9 +1,10 @@
 """The oracle: runs one case in this process and says whether it behaved.
 
 A case behaves when it gives output or a LogoError with a message (and a line and column,
-unless it was interrupted); nothing else escapes, nothing says "internal error"; a run
-stopped by the interrupt (the alarm below raises KeyboardInterrupt in the main thread, as a
-kernel interrupt does) is a "Stopped!" LogoError; and afterwards the project is healthy:
+unless it was interrupted or a turtle's velocity alone took it out of reach); nothing else
+escapes, nothing says "internal error"; a run stopped by the interrupt (the alarm below
+raises KeyboardInterrupt in the main thread, as a kernel interrupt does) is a "Stopped!"
+LogoError; and afterwards the project is healthy:
 `print 1 + 1` prints 2, every page's recording can be read, and `Project.recompute()` gives
 the same recordings. Crashes and hangs are the runner's: they kill or stall this process.
 
@@ -22,6 +23,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 
 from mwturtle import LogoError, Project
+from mwturtle.world.dynamics import BY_VELOCITY
 
 from .generators import Case
 
@@ -90,9 +92,20 @@ def check_error(stage: str, error: LogoError) -> str:
         raise Finding(f"{stage}: empty message ({error.kind})", repr(error))
     if error.kind == "stopped":
         return "stopped"
-    if error.line is None or error.column is None:
+    if (error.line is None or error.column is None) and not drifted(error):
         raise Finding(f"{stage}: unlocated: {normalized(error.message)}", error.describe())
     return "error"
+
+
+def drifted(error: LogoError) -> bool:
+    """A turtle's velocity alone, with no `field`, took it out of reach: no instruction of
+    that tick did it, so the error names the turtle and the tick, not a line
+    (docs/decisions.md)."""
+    return (
+        error.data.get("name") == BY_VELOCITY
+        and error.data.get("turtle") is not None
+        and error.data.get("tick") is not None
+    )
 
 
 def check_output(stage: str, output: str, project: Project) -> None:

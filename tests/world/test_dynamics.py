@@ -491,3 +491,39 @@ def test_a_failed_field_stops_the_dynamics_and_is_reported_once() -> None:
     # a new field starts them again
     project.run("to field\noutput [0 0]\nend", ticks=2)
     assert project.page.turtles["ball"].pose.position == (2.0, 0.0)
+
+
+# --- where an error of the dynamics step points (docs/decisions.md) ----------------------
+
+
+@pytest.mark.parametrize(("field", "line", "message"), [
+    # a bad value: at the one `output` of field
+    ("to field\nmake \"a 1\noutput list :a \"x\nend", 3, "field output [1 x] for t at tick 1"),
+    # a value so big the move leaves the reach: there too
+    ("to field\nmake \"a 1\nop [1e308 0]\nend", 3, "the field would take t out of reach"),
+    # no output, or several (which one ran is not known): at `to field`
+    ("to field\nmake \"a 1\nend", 1, "field didn't output for t at tick 1"),
+    ("to field\nif 1 > 2 [op [0 0]]\nop [a 0]\nend", 1, "field output [a 0] for t at tick 1"),
+])
+def test_an_error_of_the_field_points_at_where_it_outputs(
+    field: str, line: int, message: str
+) -> None:
+    project = Project()
+    with pytest.raises(LogoError) as caught:
+        project.run(field + '\nnewturtle "t', ticks=2)
+    error = caught.value
+    assert message in error.message
+    assert (error.line, error.procedure) == (line, "field")
+    assert error.column is not None
+
+
+def test_a_velocity_alone_out_of_reach_names_the_turtle_and_the_tick() -> None:
+    project = Project()
+    project.run('newturtle "t')
+    project.run("setvelocity [1e38 0]")
+    with pytest.raises(LogoError) as caught:
+        project.run("", ticks=3)
+    error = caught.value
+    # No instruction of that tick moved it: the error is placed in time, not in the text.
+    assert (error.line, error.data["turtle"], error.data["tick"]) == (None, "t", 2)
+    assert error.message.startswith("its velocity would take t out of reach at tick 2")
