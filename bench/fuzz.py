@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT))
 from tests.fuzzing.generators import FAMILIES, mixed  # noqa: E402 -- needs the path above
 from tests.fuzzing.oracle import RUN_SECONDS  # noqa: E402
 from tests.fuzzing.report import format_report, groups_of, reduce_groups  # noqa: E402
-from tests.fuzzing.runner import Result, Runner  # noqa: E402
+from tests.fuzzing.runner import HANG_GRACE, Result, Runner  # noqa: E402
 
 ALL_FAMILIES = [*FAMILIES, "widget"]
 
@@ -39,7 +39,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--families", nargs="+", default=ALL_FAMILIES, choices=ALL_FAMILIES)
     parser.add_argument("--seconds", type=float, default=RUN_SECONDS,
-                        help="the interrupt comes after this long (a hang: no stop 5 s later)")
+                        help="the interrupt comes after this long")
+    parser.add_argument("--grace", type=float, default=HANG_GRACE,
+                        help="how long after its interrupt a step still running is a hang "
+                        "(more on a loaded machine)")
     parser.add_argument("--minimize", type=int, default=80,
                         help="runs allowed to minimize each root cause's reproducer")
     parser.add_argument("--reduce-minutes", type=float, default=15.0,
@@ -72,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"\r{done}/{len(cases)} inputs, {rate:.0f}/s", end="", file=sys.stderr)
 
     results = Runner(cases, workers=arguments.workers, seconds=arguments.seconds,
-                     progress=progress).run()
+                     grace=arguments.grace, progress=progress).run()
     elapsed = time.monotonic() - started
     print(file=sys.stderr)
     groups = groups_of(results)
