@@ -494,31 +494,49 @@ class Compiler:
 
 def _emit_unbinding(fb: FunctionBuilder, inputs: Sequence[str], *, uses_locals: bool,
                     generator: bool) -> None:
-    """The `finally` of a procedure: puts back what its inputs and locals hid."""
+    """The `finally` of a procedure: puts back what its inputs and locals hid. Python takes
+    an interrupt only at a call (or a backward jump): a plain procedure's unbinding makes
+    no call before its last step, or holds interrupts until all is back."""
     if generator:
         # Interrupt-safe as it is: what an interrupt leaves on the process's list, the
         # caller's level or the scheduler puts back (runtime/variables.py `restore`).
         fb.emit("_restore(V, _saved, _mark)")
-    elif inputs or uses_locals:
-        # Nobody else knows what this call hid: an interrupt waits until all is back
-        # (the count goes up with no call before it, a call being where one is taken).
-        fb.emit("_I = _RT.interrupts")
-        fb.emit("_I.holding += 1")
-        fb.emit("try:")
-        fb.depth += 1
-        if uses_locals:
-            fb.emit("_RT.local_frames.pop()")
-            fb.emit("_restore(V, _saved)")
-        # Restored last-bound first, so a name given twice ends with its outer value.
-        for index, variable in reversed(list(enumerate(inputs))):
-            fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
-            fb.emit(f"else: V[{variable!a}] = s{index}")
-        fb.depth -= 1
-        fb.emit("finally:")
-        fb.emit("    _I.holding -= 1")
-        fb.emit("if _I.pending and not _I.holding: _I.raise_pending()")
-    else:
+        return
+    if not inputs and not uses_locals:
         fb.emit("pass")
+        return
+    stores = [f"V[{variable!a}] = s{index}" for index, variable in enumerate(inputs)]
+    if len(inputs) == 1 and not uses_locals:
+        # The one call, `V.pop`, is the last thing done.
+        fb.emit(f"if s0 is _UNBOUND: V.pop({inputs[0]!a}, None)")
+        fb.emit(f"else: {stores[0]}")
+        return
+    if not uses_locals:
+        # Every input hid a value (any call but the outermost): plain stores, no call.
+        bound = " and ".join(f"s{index} is not _UNBOUND" for index in range(len(inputs)))
+        fb.emit(f"if {bound}:")
+        fb.emit(f"    {'; '.join(stores)}")
+        fb.emit("else:")
+        fb.depth += 1
+    # Else an interrupt waits until all is back (the count goes up with no call before it).
+    fb.emit("_I = _RT.interrupts")
+    fb.emit("_I.holding += 1")
+    fb.emit("try:")
+    fb.depth += 1
+    if uses_locals:
+        fb.emit("_RT.local_frames.pop()")
+        fb.emit("_restore(V, _saved)")
+    # Every input's value was read before any was bound: the order of these does not
+    # matter, a name given twice included.
+    for index, variable in enumerate(inputs):
+        fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
+        fb.emit(f"else: {stores[index]}")
+    fb.depth -= 1
+    fb.emit("finally:")
+    fb.emit("    _I.holding -= 1")
+    fb.emit("if _I.pending and not _I.holding: _I.raise_pending()")
+    if not uses_locals:
+        fb.depth -= 1
 
 
 def _raise_fault(fault: n.Fault) -> str:

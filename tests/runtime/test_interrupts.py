@@ -192,7 +192,7 @@ def run_interrupted_at(project: Project, source: str, ticks: int, point: int) ->
 
 PLAIN = (
     'make "k 5\nto f :n :m\nlocal "z make "z :n\nif :n < 1 [output :m]\n'
-    "output f :n - 1 :m + 1\nend"
+    "output f :n - 1 one :m\nend\nto one :n\noutput :n + 1\nend"
 )
 WAITING = (
     'make "k 5\nto g :n\nif :n < 1 [stop]\ng :n - 1\nwait 1\nend\n'
