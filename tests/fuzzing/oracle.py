@@ -3,10 +3,10 @@
 A case behaves when it gives output or a LogoError with a message (and a line and column,
 unless it was interrupted or a turtle's velocity alone took it out of reach); nothing else
 escapes, nothing says "internal error"; a run stopped by the interrupt (the alarm below
-raises KeyboardInterrupt in the main thread, as a kernel interrupt does) is a "Stopped!"
-LogoError; and afterwards the project is healthy:
-`print 1 + 1` prints 2, every page's recording can be read, and `Project.recompute()` gives
-the same recordings. Crashes and hangs are the runner's: they kill or stall this process.
+sends the main thread a SIGINT, as a kernel interrupt does) is a "Stopped!" LogoError; and
+afterwards the project is healthy: `print 1 + 1` prints 2, every page's recording can be
+read, and `Project.recompute()` gives the same recordings. Crashes and hangs are the
+runner's: they kill or stall this process.
 
 Each finding has a *signature*, the root cause it is grouped by: what went wrong, with
 numbers and names taken out of the message, and the module and function of the package
@@ -15,6 +15,7 @@ where the Python exception began.
 
 from __future__ import annotations
 
+import _thread
 import re
 import signal
 import traceback
@@ -128,10 +129,13 @@ def check_output(stage: str, output: str, project: Project) -> None:
 
 @contextmanager
 def interrupt_after(seconds: float) -> Iterator[None]:
-    """Raises KeyboardInterrupt in the main thread after `seconds`, as Ctrl-C would."""
+    """Interrupts the main thread after `seconds` as a kernel interrupt does: a SIGINT, to
+    whatever handler is in place (the interpreter's while Logo runs, which holds it through
+    the steps that must not be cut in two; raising KeyboardInterrupt from the alarm itself
+    cut them, and left a process's input in the global table)."""
 
     def interrupt(_signum: int, _frame: object) -> None:
-        raise KeyboardInterrupt
+        _thread.interrupt_main()
 
     previous = signal.signal(signal.SIGALRM, interrupt)
     signal.setitimer(signal.ITIMER_REAL, seconds)
@@ -203,16 +207,20 @@ def check_health(project: Project, stage: Stage, seconds: float, *, recompute: b
     if not recompute:
         return
     stage("recompute")
+    # A slider's value that made the last recomputation fail (a velocity out of reach) is
+    # kept: recomputing again must fail the same way, and leave the same recordings.
+    expected = [error.message for error in project.replay_errors[:1]]
     try:
         with interrupt_after(2 * seconds):
             project.recompute()
     except LogoError as error:
         if check_error("recompute", error) == "stopped":
             return
-        raise Finding(
-            f"recompute: an error the first run did not have: {normalized(error.message)}",
-            error.describe(),
-        ) from None
+        if [error.message] != expected:
+            raise Finding(
+                f"recompute: an error the first run did not have: {normalized(error.message)}",
+                error.describe(),
+            ) from None
     except BaseException as failure:
         raise escaped("recompute", failure) from None
     after = recordings(project, "recompute")

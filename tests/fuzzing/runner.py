@@ -4,8 +4,8 @@ end of the run.
 Each worker (forked from this process, the package already imported) judges a batch of
 cases one after another, telling the parent each step as it begins. The parent watches
 every worker: one that dies by a signal crashed on the case it was judging; one whose step
-goes on `2 * seconds + grace` did not respond to the interrupt (the oracle raises
-KeyboardInterrupt after `seconds`, `2 * seconds` for a recomputation), a hang. Python's
+goes on `2 * seconds + grace` did not respond to the interrupt (the oracle sends SIGINT
+after `seconds`, `2 * seconds` for a recomputation), a hang. Python's
 faulthandler writes the worker's stack when it dies (SIGSEGV) or is asked to (SIGUSR1,
 before a hung worker is killed): that stack says where in the package it happened. The
 rest of the batch goes to a new worker.
