@@ -56,6 +56,10 @@ def main(argv: list[str] | None = None) -> int:
 
     # A background job starts with SIGINT ignored: Ctrl-C or kill -INT must stop the run.
     signal.signal(signal.SIGINT, signal.default_int_handler)
+    if "widget" in arguments.families:
+        # Imported once here, not in each forked worker: on a loaded machine the notebook
+        # stack's import alone outlasted the hang limit.
+        import tests.fuzzing.widget_oracle  # noqa: F401, PLC0415
     cases = mixed(arguments.seed, arguments.inputs, arguments.families)
     started = time.monotonic()
 
