@@ -192,6 +192,14 @@ class Project:
         An error does not stop the recomputation (as in a notebook, the next cell still
         runs); the first one the original runs did not have is raised at the end, all of
         them are in `replay_errors`. An interrupt leaves the project as it was."""
+        try:
+            self._recompute()
+        except KeyboardInterrupt:
+            # Taken outside the Logo code it runs (the fresh project being built, between
+            # runs): the same "Stopped!"; nothing was swapped in yet.
+            raise LogoError("stopped") from None
+
+    def _recompute(self) -> None:
         fresh = Project(self.seed)
         fresh._initial_values = self._initial_values
         errors = [error for entry in self.log if (error := fresh._replay(entry)) is not None]

@@ -7,8 +7,8 @@ out of the variable table (an interrupt half-way left a process's locals as glob
 putting back what a stopped process bound. While Logo runs (`Interrupts.watching`), SIGINT
 goes to a handler that raises at once, except inside `held()`, where it waits for the end
 of the section (generated code holds it by hand, counting `holding`, where a procedure puts
-back what its inputs hid: language/compiler.py). The interpreter turns the interrupt into the "Stopped!" error in one place
-(`Interpreter.guarded`).
+back what its inputs hid: language/compiler.py). The interpreter turns the interrupt into
+the "Stopped!" error in one place (`Interpreter.guarded`).
 
 The handler runs wherever Python is when the signal is taken, and that may be code the
 garbage collector runs: a weakref callback, a `__del__`, the `finally` of a dropped

@@ -28,6 +28,7 @@ import pytest
 import mwturtle
 from mwturtle import Project
 from mwturtle.errors import LogoError
+from mwturtle.runtime.interpreter import Interpreter
 
 ROOT = Path(__file__).parents[2]
 RUNTIME = str(Path(mwturtle.__file__).parent / "runtime")
@@ -246,3 +247,31 @@ def test_an_interrupt_python_swallows_is_delivered_again() -> None:
     with pytest.raises(LogoError) as caught:  # lost, the long loop would end and return
         project.interpreter.guarded(lambda: (drop_one(), [None for _ in range(10**7)]))
     assert caught.value.kind == "stopped"
+
+
+def test_an_interrupt_while_a_recomputation_builds_its_fresh_project_is_stopped() -> None:
+    """Outside any Logo code (the fresh interpreter being made), the interrupt is the same
+    "Stopped!", and the project stays as it was."""
+    project = Project()
+    project.run(WALK, ticks=5)
+    before = (project.page.tick, project.page.recording.to_bytes(), project.interpreter)
+
+    def interrupt_in_init(frame: FrameType, event: str, _arg: Any) -> Any:
+        if event == "call" and frame.f_code is Interpreter.__init__.__code__:
+            sys.settrace(None)
+            raise KeyboardInterrupt  # as if the signal were taken right here
+        return None
+
+    sys.settrace(interrupt_in_init)
+    try:
+        project.recompute()
+        ended = "ran"
+    except LogoError as error:
+        ended = error.kind
+    except KeyboardInterrupt:
+        ended = "a raw KeyboardInterrupt"
+    finally:
+        sys.settrace(None)
+    assert ended == "stopped"
+    assert (project.page.tick, project.page.recording.to_bytes(), project.interpreter) == before
+    assert project.run("print :k") == "5\n"
