@@ -30,6 +30,7 @@ from ..errors import LogoError
 from ..language.interface import OutputSignal, StopSignal, python_name
 from ..language.values import Value, show_form
 from .inputs import repeat_count, truth, wait_ticks
+from .interrupts import Interrupts
 from .operators import OPERATOR_FUNCTIONS
 from .primitives import Primitive
 from .signals import CAUGHT
@@ -48,6 +49,8 @@ class GeneratedCodeRuntime(Protocol):
     # The saved-values lists of the running procedures that use `local`/`let`.
     local_frames: list[Bindings]
     repcount: int  # `repcount` outside an inline `repeat`; `repeat` saves and sets it
+    # Held by a plain procedure's unbinding while it puts back what its inputs hid.
+    interrupts: Interrupts
 
     def local_target(self) -> Bindings:
         """Where `local` and `let` in a list note the values they hide."""
@@ -113,7 +116,7 @@ PREFIXES = {
     "U_": "a user procedure (compiled at its first call)",
     "G_": "a user procedure's generator version",
 }
-GENERATED_LOCALS = frozenset({"_saved", "_mark", "_signal", "_error", "_t"})
+GENERATED_LOCALS = frozenset({"_saved", "_mark", "_signal", "_error", "_t", "_I"})
 
 
 def new_namespace(

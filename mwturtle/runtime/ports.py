@@ -22,7 +22,6 @@ from typing import TYPE_CHECKING, Any, Protocol
 from ..errors import LogoError
 from ..language.sourcemap import Frames
 from ..language.values import Value
-from .interrupts import Interrupts
 from .namespace import GeneratedCodeRuntime
 from .variables import Bindings, Variables
 
@@ -80,7 +79,6 @@ class Runtime(GeneratedCodeRuntime, Protocol):
     main_bindings: Bindings
     # Counts definitions: code compiled in an older generation is compiled again.
     generation: int
-    interrupts: Interrupts
     procedures: dict[str, Procedure]
     buried: set[str]  # the names `bury` hides from the workspace listings
     primitives: dict[str, Primitive]

@@ -1,11 +1,12 @@
 """The oracle: runs one case in this process and says whether it behaved.
 
 A case behaves when it gives output or a LogoError with a message (and a line and column,
-unless it was interrupted); nothing else escapes, nothing says "internal error"; a run
-stopped by the interrupt (the alarm below raises KeyboardInterrupt in the main thread, as a
-kernel interrupt does) is a "Stopped!" LogoError; and afterwards the project is healthy:
-`print 1 + 1` prints 2, every page's recording can be read, and `Project.recompute()` gives
-the same recordings. Crashes and hangs are the runner's: they kill or stall this process.
+unless it was interrupted or a turtle's velocity alone took it out of reach); nothing else
+escapes, nothing says "internal error"; a run stopped by the interrupt (the alarm below
+sends the main thread a SIGINT, as a kernel interrupt does) is a "Stopped!" LogoError; and
+afterwards the project is healthy: `print 1 + 1` prints 2, every page's recording can be
+read, and `Project.recompute()` gives the same recordings. Crashes and hangs are the
+runner's: they kill or stall this process.
 
 Each finding has a *signature*, the root cause it is grouped by: what went wrong, with
 numbers and names taken out of the message, and the module and function of the package
@@ -14,6 +15,7 @@ where the Python exception began.
 
 from __future__ import annotations
 
+import _thread
 import re
 import signal
 import traceback
@@ -22,6 +24,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 
 from mwturtle import LogoError, Project
+from mwturtle.world.dynamics import BY_VELOCITY
 
 from .generators import Case
 
@@ -90,9 +93,20 @@ def check_error(stage: str, error: LogoError) -> str:
         raise Finding(f"{stage}: empty message ({error.kind})", repr(error))
     if error.kind == "stopped":
         return "stopped"
-    if error.line is None or error.column is None:
+    if (error.line is None or error.column is None) and not drifted(error):
         raise Finding(f"{stage}: unlocated: {normalized(error.message)}", error.describe())
     return "error"
+
+
+def drifted(error: LogoError) -> bool:
+    """A turtle's velocity alone, with no `field`, took it out of reach: no instruction of
+    that tick did it, so the error names the turtle and the tick, not a line
+    (docs/decisions.md)."""
+    return (
+        error.data.get("name") == BY_VELOCITY
+        and error.data.get("turtle") is not None
+        and error.data.get("tick") is not None
+    )
 
 
 def check_output(stage: str, output: str, project: Project) -> None:
@@ -115,10 +129,13 @@ def check_output(stage: str, output: str, project: Project) -> None:
 
 @contextmanager
 def interrupt_after(seconds: float) -> Iterator[None]:
-    """Raises KeyboardInterrupt in the main thread after `seconds`, as Ctrl-C would."""
+    """Interrupts the main thread after `seconds` as a kernel interrupt does: a SIGINT, to
+    whatever handler is in place (the interpreter's while Logo runs, which holds it through
+    the steps that must not be cut in two; raising KeyboardInterrupt from the alarm itself
+    cut them, and left a process's input in the global table)."""
 
     def interrupt(_signum: int, _frame: object) -> None:
-        raise KeyboardInterrupt
+        _thread.interrupt_main()
 
     previous = signal.signal(signal.SIGALRM, interrupt)
     signal.setitimer(signal.ITIMER_REAL, seconds)
@@ -190,16 +207,20 @@ def check_health(project: Project, stage: Stage, seconds: float, *, recompute: b
     if not recompute:
         return
     stage("recompute")
+    # A slider's value that made the last recomputation fail (a velocity out of reach) is
+    # kept: recomputing again must fail the same way, and leave the same recordings.
+    expected = [error.message for error in project.replay_errors[:1]]
     try:
         with interrupt_after(2 * seconds):
             project.recompute()
     except LogoError as error:
         if check_error("recompute", error) == "stopped":
             return
-        raise Finding(
-            f"recompute: an error the first run did not have: {normalized(error.message)}",
-            error.describe(),
-        ) from None
+        if [error.message] != expected:
+            raise Finding(
+                f"recompute: an error the first run did not have: {normalized(error.message)}",
+                error.describe(),
+            ) from None
     except BaseException as failure:
         raise escaped("recompute", failure) from None
     after = recordings(project, "recompute")

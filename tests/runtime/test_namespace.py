@@ -149,7 +149,7 @@ def test_generated_code_touches_only_the_declared_members_of_the_runtime(
     _, runtime_members = loaded
     assert runtime_members == contract.RUNTIME_MEMBERS
     assert {
-        "bindings", "local_frames", "local_target", "repcount", "note_caught"
+        "bindings", "local_frames", "local_target", "repcount", "note_caught", "interrupts"
     } == contract.RUNTIME_MEMBERS
 
 
