@@ -27,6 +27,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 
 from . import nodes as n
+from .binding import binds_locals, emit_binding, emit_unbinding, let_names
 from .definitions import OptionalInput
 from .interface import (
     BOOL_OPERATORS,
@@ -125,7 +126,7 @@ class Compiler:
         UCBLogo); `rest` is given the list of the inputs past those."""
         self._depths.clear()
         names = [*inputs, *(input_.name for input_ in optional), *([rest] if rest else [])]
-        local_names = frozenset(names) | _let_names(body)
+        local_names = frozenset(names) | let_names(body)
         context = Context(
             "procedure", procedure=name, local_names=local_names, generator=generator
         )
@@ -138,7 +139,7 @@ class Compiler:
         function_name = python_name("G_" if generator else "U_", name)
         fb = FunctionBuilder(f"def {function_name}({', '.join(arguments)}):")
         fb.emit("V = _V")
-        uses_locals = _binds_locals(body)
+        uses_locals = binds_locals(body)
         if generator:
             # A suspended process must take its bindings with it: they live on the process's
             # own list, which the scheduler swaps out and back in around each suspension.
@@ -152,7 +153,10 @@ class Compiler:
             fb.emit("_RT.local_frames.append(_saved)")
         else:
             fb.emit("_saved = None")
-        self._bind_inputs(fb, context, name, inputs, optional=optional, rest=rest)
+        emit_binding(
+            fb, name, inputs, optional=optional, rest=rest, generator=generator,
+            default=lambda input_, target: self._default(fb, context, name, input_, target),
+        )
         self.statements(fb, context, trees)
         fb.emit("return None")
         fb.depth -= 1
@@ -162,39 +166,9 @@ class Compiler:
         fb.emit("    return None")
         fb.emit("finally:")
         fb.depth += 1
-        _emit_unbinding(fb, names, uses_locals=uses_locals, generator=generator)
+        emit_unbinding(fb, names, uses_locals=uses_locals, generator=generator)
         fb.depth -= 1
         return self.finish(fb, name, function_name)
-
-    def _bind_inputs(
-        self, fb: FunctionBuilder, context: Context, name: str, inputs: Sequence[str],
-        *, optional: Sequence[OptionalInput], rest: str | None,
-    ) -> None:
-        """Binds the inputs, the required ones before the `try`, the others (whose defaults
-        may fail) inside it; plain code saves every hidden value first, for the finally."""
-        generator = context.generator
-        names = [*inputs, *(input_.name for input_ in optional), *([rest] if rest else [])]
-        if not generator:
-            for index, variable in enumerate(names):
-                fb.emit(f"s{index} = V.get({variable!a}, _UNBOUND)")
-        for index, variable in enumerate(inputs):
-            fb.emit(f"if a{index} is None: _no_input({name!a}, {variable!a})")
-            self._bind(fb, index, variable, generator)
-        fb.emit("try:")
-        fb.depth += 1
-        for index, input_ in enumerate(optional, start=len(inputs)):
-            fb.emit(f"if a{index} is _UNBOUND:")
-            fb.depth += 1
-            self._default(fb, context, name, input_, f"a{index}")
-            fb.depth -= 1
-            self._bind(fb, index, input_.name, generator)
-        if rest is not None:
-            self._bind(fb, len(names) - 1, rest, generator)
-
-    def _bind(self, fb: FunctionBuilder, index: int, variable: str, generator: bool) -> None:
-        if generator:
-            fb.emit(f"_saved.append(({variable!a}, V.get({variable!a}, _UNBOUND)))")
-        fb.emit(f"V[{variable!a}] = a{index}")
 
     def _default(
         self, fb: FunctionBuilder, context: Context, procedure: str, input_: OptionalInput,
@@ -231,7 +205,7 @@ class Compiler:
         fb.emit("V = _V")
         if generator:
             fb.emit("_saved = _RT.bindings")
-        elif _binds_locals(tokens):
+        elif binds_locals(tokens):
             fb.emit("_saved = _RT.local_target()")
         else:
             fb.emit("_saved = None")
@@ -497,79 +471,8 @@ class Compiler:
             self._inline_nesting -= 1
 
 
-def _emit_unbinding(fb: FunctionBuilder, inputs: Sequence[str], *, uses_locals: bool,
-                    generator: bool) -> None:
-    """The `finally` of a procedure: puts back what its inputs and locals hid. Python takes
-    an interrupt only at a call (or a backward jump): a plain procedure's unbinding makes
-    no call before its last step, or holds interrupts until all is back."""
-    if generator:
-        # Interrupt-safe as it is: what an interrupt leaves on the process's list, the
-        # caller's level or the scheduler puts back (runtime/variables.py `restore`).
-        fb.emit("_restore(V, _saved, _mark)")
-        return
-    if not inputs and not uses_locals:
-        fb.emit("pass")
-        return
-    stores = [f"V[{variable!a}] = s{index}" for index, variable in enumerate(inputs)]
-    if len(inputs) == 1 and not uses_locals:
-        # The one call, `V.pop`, is the last thing done.
-        fb.emit(f"if s0 is _UNBOUND: V.pop({inputs[0]!a}, None)")
-        fb.emit(f"else: {stores[0]}")
-        return
-    if not uses_locals:
-        # Every input hid a value (any call but the outermost): plain stores, no call.
-        bound = " and ".join(f"s{index} is not _UNBOUND" for index in range(len(inputs)))
-        fb.emit(f"if {bound}:")
-        fb.emit(f"    {'; '.join(stores)}")
-        fb.emit("else:")
-        fb.depth += 1
-    # Else an interrupt waits until all is back (the count goes up with no call before it).
-    fb.emit("_I = _RT.interrupts")
-    fb.emit("_I.holding += 1")
-    fb.emit("try:")
-    fb.depth += 1
-    if uses_locals:
-        fb.emit("_RT.local_frames.pop()")
-        fb.emit("_restore(V, _saved)")
-    # Every input's value was read before any was bound: the order of these does not
-    # matter, a name given twice included.
-    for index, variable in enumerate(inputs):
-        fb.emit(f"if s{index} is _UNBOUND: V.pop({variable!a}, None)")
-        fb.emit(f"else: {stores[index]}")
-    fb.depth -= 1
-    fb.emit("finally:")
-    fb.emit("    _I.holding -= 1")
-    fb.emit("if _I.pending and not _I.holding: _I.raise_pending()")
-    if not uses_locals:
-        fb.depth -= 1
-
-
 def _raise_fault(fault: n.Fault) -> str:
     data = ", ".join(f"{key}={value!a}" for key, value in fault.data)
     hint = f", hint={fault.hint!a}" if fault.hint else ""
     separator = ", " if data else ""
     return f"_fault({fault.kind!a}{separator}{data}{hint})"
-
-
-def _binds_locals(body: Sequence[n.Token]) -> bool:
-    """Whether a body may call `local`, `localmake` or `let`, so the procedure keeps a list of
-    saved values."""
-    pending = [body]  # no recursion: lists may nest thousands deep
-    while pending:
-        for token in pending.pop():
-            if isinstance(token, n.Word) and token.name in ("local", "localmake", "let"):
-                return True
-            if isinstance(token, n.ListLiteral):
-                pending.append(token.items)
-    return False
-
-
-def _let_names(body: Sequence[n.Token]) -> frozenset[str]:
-    """Names a procedure binds with `let [...]`: the words at even places of the list."""
-    names: set[str] = set()
-    for index, token in enumerate(body):
-        if isinstance(token, n.Word) and token.name == "let" and index + 1 < len(body):
-            following = body[index + 1]
-            if isinstance(following, n.ListLiteral):
-                names.update(str(word).lower() for word in following.value[0::2])
-    return frozenset(names)

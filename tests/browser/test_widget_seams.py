@@ -91,8 +91,12 @@ def test_the_kernel_follows_the_playhead_and_can_seek(e7_page: Any) -> None:
     while_playing = kernel_tick(page)
     assert 0 < while_playing < 300, "the kernel's widget follows while playing"
     figure.locator("button[data-action=play]").click()  # pause
-    stopped = page.evaluate(f"() => Math.floor({view()}.tick)")
     assert page.evaluate(f"() => {view()}.playing") is False
+    # The exact write of a pause goes out after the click's frame: wait for it to be made.
+    page.wait_for_function(
+        f"() => {view()}.model.get('tick') === Math.floor({view()}.tick)", timeout=WAIT_MS
+    )
+    stopped = page.evaluate(f"() => Math.floor({view()}.tick)")
     assert kernel_tick(page) == stopped >= while_playing, "paused: exactly where it stopped"
     page.evaluate(
         f"""() => {{ const timeline = {view()}.timeline;

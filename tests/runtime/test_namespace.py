@@ -19,7 +19,7 @@ from types import CodeType, FunctionType, ModuleType
 import pytest
 
 from mwturtle.language import compiler as compiler_module
-from mwturtle.language import forms, interface, nesting
+from mwturtle.language import binding, forms, interface, nesting
 from mwturtle.language.reader import read
 from mwturtle.runtime import namespace as contract
 from mwturtle.runtime.interpreter import Interpreter
@@ -193,7 +193,7 @@ def emitted_text(module: ModuleType) -> Iterator[str]:
             yield node.value
 
 
-@pytest.mark.parametrize("module", [compiler_module, forms, interface, nesting])
+@pytest.mark.parametrize("module", [compiler_module, binding, forms, interface, nesting])
 def test_every_name_in_the_emitters_text_is_declared(module: ModuleType) -> None:
     declared = {
         *contract.HELPERS, contract.RUNTIME, contract.VARIABLES, contract.LIST_SOURCES,
