@@ -57,6 +57,10 @@ MESSAGES: dict[str, str] = {
     "too_many_items": "{name} would make {size} {what}: at most {most}",
     "template_only": "{name} is only for a template (map, foreach, apply...)",
     "transfer_only": "{name} is only for a transfer template",
+    # --- reading what is typed ---
+    "end_of_input": "{name} has nothing to read: the input has ended",
+    "no_input_here": "{name} can't read here: nothing gives this project input (the command"
+    " line and a %%logo cell do)",
     # --- catch and throw ---
     "no_catch": "Can't find catch tag for {tag}",
     "throw_error": 'Throw "Error',

@@ -15,6 +15,7 @@ from typing import Any
 from .errors import LogoError
 from .recording import Recording
 from .runtime.interpreter import Interpreter
+from .runtime.keyboard import ReadLine
 from .runtime.ports import Runtime
 from .world.dynamics import InitialValues, state_of
 from .world.page import REACH, Page
@@ -41,10 +42,13 @@ class Project:
     and keeps everything defined before the error. `page` is the current page:
     `project.page.turtles["gray"].page_pose()` reads a turtle's state from Python.
     `set_initial` recomputes the run with other initial values; `log` holds the runs.
+    `read_line` gives what the user types, for readword, readlist, readchar and question
+    (`runtime/keyboard.py`): given a prompt, one line, None at the end of input.
     """
 
-    def __init__(self, seed: int = 0) -> None:
+    def __init__(self, seed: int = 0, read_line: ReadLine | None = None) -> None:
         self.seed = seed
+        self._read_line = read_line
         self.log: list[LoggedRun] = []
         # Errors of the last recomputation that the first runs did not have.
         self.replay_errors: list[LogoError] = []
@@ -53,7 +57,10 @@ class Project:
 
     def _build(self) -> None:
         self.interpreter: Interpreter[World] = Interpreter(
-            seed=self.seed, extra_primitives=world_primitives(), make_world=_new_world
+            seed=self.seed,
+            extra_primitives=world_primitives(),
+            make_world=_new_world,
+            read_line=self._read_line,
         )
         world = self.interpreter.world
         assert world is not None  # made by _new_world, just above
@@ -133,11 +140,13 @@ class Project:
     def reset(self) -> None:
         """Starts the project afresh: no procedures, turtles, log or initial values."""
         on_output = self.interpreter.on_output
+        read_line = self.interpreter.keyboard.read_line
         self.log.clear()
         self.replay_errors = []
         self._initial_values.clear()
         self._build()
         self.interpreter.on_output = on_output
+        self.interpreter.keyboard.read_line = read_line
 
     # --- the initial state and recomputation --------------------------------------------------
 
@@ -196,6 +205,8 @@ class Project:
         them are in `replay_errors`. An interrupt leaves the project as it was."""
         fresh = Project(self.seed)
         fresh._initial_values = self._initial_values
+        # What was typed is read again, not asked for again.
+        fresh.interpreter.keyboard = self.interpreter.keyboard.again()
         errors = [error for entry in self.log if (error := fresh._replay(entry)) is not None]
         fresh._hand_out_initial_values()
         for page in fresh.world.pages.values():

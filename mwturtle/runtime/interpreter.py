@@ -39,6 +39,7 @@ from ..language.treeify import Arity
 from ..language.values import Value, show_form
 from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
 from .interrupts import Interrupts
+from .keyboard import Keyboard, ReadLine
 from .listcache import ListCache, value_key
 from .namespace import dont_say, new_namespace
 from .ports import Runtime, World
@@ -75,6 +76,8 @@ class Interpreter(Environment, Generic[WorldT]):
 
     `make_world`, when given, makes the interpreter's world (pages, turtles, clock) with the
     interpreter as its runtime, at construction: `Project` gives `world.World`.
+    `read_line` gives what the user types (`runtime/keyboard.py`); `keyboard.read_line` may
+    be set later, as `on_output` is (the magic gives the kernel's only while a cell runs).
     """
 
     def __init__(
@@ -82,6 +85,7 @@ class Interpreter(Environment, Generic[WorldT]):
         seed: int = 0,
         extra_primitives: dict[str, Primitive] | None = None,
         make_world: Callable[[Runtime], WorldT] | None = None,
+        read_line: ReadLine | None = None,
     ) -> None:
         self.primitives: dict[str, Primitive] = {**all_primitives(), **(extra_primitives or {})}
         self.procedures: dict[str, Procedure] = {}
@@ -105,6 +109,7 @@ class Interpreter(Environment, Generic[WorldT]):
         self.in_process = False
         self.interrupts = Interrupts()
         self.on_output: Callable[[str], None] | None = None
+        self.keyboard = Keyboard(read_line)
         self._output: list[str] = []
         self._run_depth = 0
         self._primitive_info = {

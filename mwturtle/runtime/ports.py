@@ -23,6 +23,7 @@ from ..errors import LogoError
 from ..language.sourcemap import Frames
 from ..language.values import Value
 from .interrupts import Interrupts
+from .keyboard import Keyboard
 from .namespace import GeneratedCodeRuntime
 from .variables import Bindings, Variables
 
@@ -81,6 +82,7 @@ class Runtime(GeneratedCodeRuntime, Protocol):
     # Counts definitions: code compiled in an older generation is compiled again.
     generation: int
     interrupts: Interrupts
+    keyboard: Keyboard  # what the user types (readword, readlist, readchar, question)
     procedures: dict[str, Procedure]
     buried: set[str]  # the names `bury` hides from the workspace listings
     primitives: dict[str, Primitive]

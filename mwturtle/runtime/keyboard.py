@@ -1,0 +1,74 @@
+"""What the user types: the input port of the runtime (readword, readlist, readchar,
+question).
+
+The runtime reads through a `ReadLine`, a callable given the prompt that gives back one typed
+line without its end, or None at the end of input. Whoever runs the project provides it: the
+command line reads standard input, the `%%logo` magic the kernel's (Jupyter's input request,
+as `input()` in a cell). With none, reading is an error: nobody can type.
+
+A read blocks whatever runs it; in a process, the whole tick waits for the line, as
+MicroWorlds' question dialog holds the page. Every line read is kept in `typed`, so a
+recomputation (`Project.recompute`) reads the same lines again rather than asking again.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Callable, Iterable
+
+from ..errors import LogoError
+from ..language.values import Value
+
+# Given the prompt, one typed line without its end; None at the end of input.
+ReadLine = Callable[[str], str | None]
+
+
+class Keyboard:
+    """The typed input of one runtime: lines from `read_line`, and the rest of a line that
+    `readchar` began, so characters and lines can be read in turn as UCBLogo allows."""
+
+    def __init__(self, read_line: ReadLine | None = None, replay: Iterable[str | None] = ()):
+        self.read_line = read_line
+        self.typed: list[str | None] = []  # every line read, None for an end of input
+        self.answer: Value = ""  # the reply to the last `question` (MicroWorlds' `answer`)
+        self._replay = deque(replay)
+        self._rest: str | None = None  # what readchar left of a line, its end included
+
+    def again(self) -> Keyboard:
+        """A keyboard that first gives the lines this one read, then reads on as it does."""
+        return Keyboard(self.read_line, self.typed)
+
+    def _next_line(self, name: str, prompt: str) -> str:
+        if self._replay:
+            line = self._replay.popleft()
+        elif self.read_line is None:
+            raise LogoError("no_input_here", name=name)
+        else:
+            line = self.read_line(prompt)
+        self.typed.append(line)
+        if line is None:
+            raise LogoError("end_of_input", name=name)
+        return line
+
+    def line(self, name: str, prompt: str = "") -> str:
+        """The rest of the line being read, or the next one, without its end."""
+        if self._rest is not None:
+            rest, self._rest = self._rest, None
+            return rest.removesuffix("\n")
+        return self._next_line(name, prompt)
+
+    def characters(self, name: str, count: int) -> str:
+        """The next `count` characters (a line's end is one), fewer if the input ends."""
+        taken = ""
+        while len(taken) < count:
+            if self._rest is None:
+                try:
+                    self._rest = self._next_line(name, "") + "\n"
+                except LogoError:
+                    if taken:  # the input ended part way: what there was
+                        break
+                    raise
+            wanted = count - len(taken)
+            taken += self._rest[:wanted]
+            self._rest = self._rest[wanted:] or None
+        return taken
