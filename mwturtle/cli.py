@@ -1,7 +1,8 @@
 """The command line: `mwturtle run FILE.logo` prints what the program prints, and can
 draw the page: `--png OUT`, `--svg OUT`, from a turtle's point of view with `--observer`,
 and export the run: `--gif OUT`, `--webp OUT`, `--apng OUT` (animated), `--html OUT` (an
-offline player). `mwturtle --version` (or `python -m mwturtle --version`) prints the
+offline player). What the program reads (readword, question...) comes from standard
+input. `mwturtle --version` (or `python -m mwturtle --version`) prints the
 version."""
 
 from __future__ import annotations
@@ -85,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def _run(arguments: argparse.Namespace, width: int, height: int) -> int:
     source = _read_program(arguments.file)
-    project = Project()
+    project = Project(read_line=_read_stdin_line)
     project.interpreter.on_output = lambda text: print(text, end="", flush=True)
     status = 0
     try:
@@ -123,6 +124,19 @@ def _run(arguments: argparse.Namespace, width: int, height: int) -> int:
                 lambda: render_html(recording, observer, width=width, height=height, title=title),
             )
     return status
+
+
+def _read_stdin_line(prompt: str) -> str | None:
+    """One line of standard input, for readword, readlist, readchar and question; None at
+    its end. Bytes that are not UTF-8 are read as replacement characters, not a traceback."""
+    if prompt:
+        print(prompt, end="", flush=True)
+    if sys.stdin is None:
+        return None
+    line = sys.stdin.buffer.readline()
+    if not line:
+        return None
+    return line.decode("utf-8", "replace").removesuffix("\n").removesuffix("\r")
 
 
 def _write(path: Path, render: Callable[[], bytes | str]) -> None:

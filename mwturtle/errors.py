@@ -59,8 +59,8 @@ MESSAGES: dict[str, str] = {
     "transfer_only": "{name} is only for a transfer template",
     # --- reading what is typed ---
     "end_of_input": "{name} has nothing to read: the input has ended",
-    "no_input_here": "{name} can't read here: nothing gives this project input (the command"
-    " line and a %%logo cell do)",
+    "no_input_here": "{name} can't read here: nothing here sends typed input (the command"
+    " line does, and a %%logo cell whose front end allows input)",
     # --- catch and throw ---
     "no_catch": "Can't find catch tag for {tag}",
     "throw_error": 'Throw "Error',

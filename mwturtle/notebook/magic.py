@@ -187,8 +187,11 @@ class LogoMagics(Magics):
         world = project.world
         interpreter = project.interpreter
         previous_output = interpreter.on_output
+        previous_read_line = interpreter.keyboard.read_line
         # Printed text appears as it is written: a long cell shows its progress.
         interpreter.on_output = _print_now
+        # Only while the cell runs: a widget's process has no cell to ask in.
+        interpreter.keyboard.read_line = _kernel_line
         ok = True
         try:
             if arguments.page:
@@ -210,6 +213,7 @@ class LogoMagics(Magics):
             sys.stderr.write(str(LogoError("stopped")) + "\n")
         finally:
             interpreter.on_output = previous_output
+            interpreter.keyboard.read_line = previous_read_line
         return ok
 
     def _show(self, workspace: _Workspace, arguments: argparse.Namespace) -> None:
@@ -233,6 +237,16 @@ class LogoMagics(Magics):
 def _print_now(text: str) -> None:
     sys.stdout.write(text)
     sys.stdout.flush()
+
+
+def _kernel_line(prompt: str) -> str | None:
+    """A line typed in the notebook: the kernel's input request, as `input()` in a cell
+    (IPython raises NotImplementedError when the front end sends no input)."""
+    sys.stdout.flush()
+    try:
+        return input(prompt)
+    except EOFError:
+        return None
 
 
 def register(ipython: Any) -> LogoMagics:

@@ -2,7 +2,8 @@
 question).
 
 The runtime reads through a `ReadLine`, a callable given the prompt that gives back one typed
-line without its end, or None at the end of input. Whoever runs the project provides it: the
+line without its end, or None at the end of input (NotImplementedError: nobody can type
+there, as IPython's when the front end sends no input). Whoever runs the project provides it: the
 command line reads standard input, the `%%logo` magic the kernel's (Jupyter's input request,
 as `input()` in a cell). With none, reading is an error: nobody can type.
 
@@ -44,7 +45,10 @@ class Keyboard:
         elif self.read_line is None:
             raise LogoError("no_input_here", name=name)
         else:
-            line = self.read_line(prompt)
+            try:
+                line = self.read_line(prompt)
+            except NotImplementedError:
+                raise LogoError("no_input_here", name=name) from None
         self.typed.append(line)
         if line is None:
             raise LogoError("end_of_input", name=name)

@@ -1,0 +1,88 @@
+"""A `%%logo` cell reads what the notebook types: a real kernel, its input requests answered
+as a front end answers them (jupyter_client), the replies' values checked."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+jupyter_client = pytest.importorskip("jupyter_client", reason="the test extra is not installed")
+
+REPLY_SECONDS = 120  # a bound on each reply, so a hung kernel fails instead of hanging
+
+QUIZ = """%%logo --quiet
+question [What is your name?]
+make "name answer
+question "|What is 6 * 7?|
+ifelse answer = 42 [print se [Right,] first :name] [print [Not quite]]
+make "pile readlist
+print sum first :pile last :pile
+print readword
+"""
+
+
+@pytest.fixture(scope="module")
+def kernel() -> Iterator[Any]:
+    root = str(Path(__file__).resolve().parents[2])
+    environment = dict(os.environ, PYTHONPATH=root + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    environment.pop("VSCODE_PID", None)
+    manager = jupyter_client.KernelManager(kernel_name="python3")
+    manager.start_kernel(env=environment)
+    client = manager.client()
+    client.start_channels()
+    client.wait_for_ready(timeout=REPLY_SECONDS)
+    client.execute_interactive("%load_ext mwturtle", timeout=REPLY_SECONDS)
+    try:
+        yield client
+    finally:
+        client.stop_channels()
+        manager.shutdown_kernel(now=True)
+
+
+def run_cell(client: Any, code: str, replies: list[str] | None) -> tuple[str, list[str]]:
+    """Runs a cell, answering each input request with the next reply (no stdin at all when
+    `replies` is None); gives its printed text and the prompts it was asked with."""
+    prompts: list[str] = []
+    waiting = iter(replies or [])
+    text: list[str] = []
+
+    def typed(message: dict) -> None:
+        prompts.append(message["content"]["prompt"])
+        client.input(next(waiting))
+
+    def printed(message: dict) -> None:
+        if message["msg_type"] == "stream":
+            text.append(message["content"]["text"])
+
+    client.execute_interactive(
+        code,
+        allow_stdin=replies is not None,
+        stdin_hook=typed,
+        output_hook=printed,
+        timeout=REPLY_SECONDS,
+    )
+    return "".join(text), prompts
+
+
+def test_a_quiz_in_a_cell_asks_and_reads_the_replies(kernel: Any) -> None:
+    text, prompts = run_cell(kernel, QUIZ, ["Ann Lee", "42", "3 [x] 4", "all  done"])
+    assert prompts == ["What is your name? ", "What is 6 * 7? ", "", ""]
+    assert text == "Right, Ann\n7\nall  done\n"
+
+
+def test_a_wrong_reply_takes_the_other_branch(kernel: Any) -> None:
+    text, _ = run_cell(kernel, QUIZ, ["Bo", "41", "1 2", "x"])
+    assert text.startswith("Not quite\n3\nx\n")
+
+
+def test_without_stdin_a_read_is_a_logo_error_and_the_project_lives(kernel: Any) -> None:
+    text, prompts = run_cell(kernel, '%%logo --quiet\nmake "n 5\nprint readword', None)
+    assert prompts == []
+    assert "Traceback" not in text
+    assert text.startswith("readword can't read here: nothing here sends typed input")
+    assert "line 2: print readword\n" in text
+    assert run_cell(kernel, "%%logo --quiet\nprint :n", None)[0] == "5\n"
