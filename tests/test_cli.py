@@ -70,3 +70,34 @@ def test_the_smallest_and_a_large_picture_are_drawn(program: Path, tmp_path: Pat
         result = mwturtle("run", program, "--png", tmp_path / f"{size}.png", "--size", size)
         assert result.returncode == 0, result.stderr
         assert (tmp_path / f"{size}.png").read_bytes().startswith(b"\x89PNG")
+
+
+def test_a_program_reads_standard_input(tmp_path: Path) -> None:
+    path = tmp_path / "quiz.logo"
+    path.write_text(
+        'question [Your name?]\nprint se "Hello answer\nprint readword + 1\nshow readlist\n'
+        "show readchar\nshow readword\nshow readword\n",
+        encoding="utf-8",
+    )
+    typed = "Ann Lee\n41\na [b c]\n\xe9z\n".encode() + b"x\xff\r\n"  # not UTF-8, and CRLF
+    result = subprocess.run(
+        [sys.executable, "-m", "mwturtle.cli", "run", str(path)],
+        input=typed, capture_output=True, check=False,
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.decode() == "Your name? Hello Ann Lee\n42\n[a [b c]]\n\xe9\nz\nx\ufffd\n"
+    assert result.stderr == b""
+
+
+def test_at_the_end_of_standard_input_a_logo_error(tmp_path: Path) -> None:
+    path = tmp_path / "reads.logo"
+    path.write_text("print readword\nprint readword\n", encoding="utf-8")
+    result = subprocess.run(
+        [sys.executable, "-m", "mwturtle.cli", "run", str(path)],
+        input="only\n", capture_output=True, text=True, check=False,
+    )
+    assert result.returncode == 1
+    assert result.stdout == "only\n"
+    assert one_line(result) == (
+        f"{path}: line 2, column 7: readword has nothing to read: the input has ended"
+    )
