@@ -4,6 +4,8 @@ Pages under test (`PAGES`) write examples as a fenced ``logo`` block followed by
 ``output`` block (what the program prints, exactly) or ``error`` block (what it printed, then
 the error as ``LogoError.describe()`` gives it). ``logo ticks=N`` runs the clock N ticks after
 the program, as ``Project.run(source, ticks=N)`` does. Each example runs in a fresh project.
+An ``input`` block just before the ``logo`` block holds the lines typed to it, one a line
+(readword, question...); after them the input ends.
 A snippet that is not meant to run is fenced as ``text``.
 
 `docs/reference.md` has one ``### name, alias`` heading per primitive; the test fails when
@@ -38,6 +40,7 @@ class Example:
     ticks: int
     expected: str
     is_error: bool
+    typed: tuple[str, ...] | None = None  # the lines of its `input` block, if it has one
 
     @property
     def name(self) -> str:
@@ -81,6 +84,15 @@ def examples_of(page: str, problems: list[str] | None = None) -> list[Example]:
                 )
             continue
         options = dict(word.split("=", 1) for word in words[1:])
+        before = blocks[index - 1] if index else None
+        typed = None
+        # An input block counts only right before the program: nothing else between them.
+        if (
+            before is not None
+            and before[1] == "input"
+            and not text[before[3] : text.find("```", before[3] + 1)].strip()
+        ):
+            typed = tuple(before[2].splitlines())
         examples.append(
             Example(
                 page,
@@ -89,6 +101,7 @@ def examples_of(page: str, problems: list[str] | None = None) -> list[Example]:
                 int(options.get("ticks", 0)),
                 following[2],
                 following[1] == "error",
+                typed,
             )
         )
     return examples
@@ -110,7 +123,10 @@ def test_the_pages_have_examples() -> None:
 
 @pytest.mark.parametrize("example", EXAMPLES, ids=lambda example: example.name)
 def test_example_prints_what_the_page_says(example: Example) -> None:
-    project = Project()
+    waiting = list(example.typed or ())
+    project = Project(
+        read_line=None if example.typed is None else lambda _: waiting.pop(0) if waiting else None
+    )
     try:
         printed = project.run(example.source, ticks=example.ticks)
     except LogoError as error:
