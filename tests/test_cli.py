@@ -3,6 +3,7 @@ output it cannot write is one line on stderr and exit status 2 (the command) or 
 
 from __future__ import annotations
 
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -101,3 +102,19 @@ def test_at_the_end_of_standard_input_a_logo_error(tmp_path: Path) -> None:
     assert one_line(result) == (
         f"{path}: line 2, column 7: readword has nothing to read: the input has ended"
     )
+
+
+def test_an_interrupt_while_the_program_waits_for_a_line(tmp_path: Path) -> None:
+    path = tmp_path / "waits.logo"
+    path.write_text('print "before\nprint readword\n', encoding="utf-8")
+    command = [sys.executable, "-m", "mwturtle.cli", "run", str(path)]
+    with subprocess.Popen(
+        command, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    ) as process:
+        assert process.stdout is not None
+        assert process.stdout.readline() == "before\n"  # it runs: the read comes next
+        process.send_signal(signal.SIGINT)
+        _, stderr = process.communicate()
+    assert process.returncode == 1
+    assert "Traceback" not in stderr
+    assert stderr.strip().endswith("Stopped!")
