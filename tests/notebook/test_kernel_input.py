@@ -26,7 +26,8 @@ print readword
 
 
 @pytest.fixture(scope="module")
-def kernel() -> Iterator[Any]:
+def running() -> Iterator[tuple[Any, Any]]:
+    """A kernel's manager and client, the extension loaded."""
     root = str(Path(__file__).resolve().parents[2])
     environment = dict(os.environ, PYTHONPATH=root + os.pathsep + os.environ.get("PYTHONPATH", ""))
     environment.pop("VSCODE_PID", None)
@@ -37,10 +38,15 @@ def kernel() -> Iterator[Any]:
     client.wait_for_ready(timeout=REPLY_SECONDS)
     client.execute_interactive("%load_ext mwturtle", timeout=REPLY_SECONDS)
     try:
-        yield client
+        yield manager, client
     finally:
         client.stop_channels()
         manager.shutdown_kernel(now=True)
+
+
+@pytest.fixture
+def kernel(running: tuple[Any, Any]) -> Any:
+    return running[1]
 
 
 def run_cell(client: Any, code: str, replies: list[str] | None) -> tuple[str, list[str]]:
@@ -86,3 +92,40 @@ def test_without_stdin_a_read_is_a_logo_error_and_the_project_lives(kernel: Any)
     assert text.startswith("readword can't read here: nothing here sends typed input")
     assert "line 2: print readword\n" in text
     assert run_cell(kernel, "%%logo --quiet\nprint :n", None)[0] == "5\n"
+
+
+def test_an_interrupt_while_the_cell_waits_for_a_reply_stops_it(running: tuple[Any, Any]) -> None:
+    manager, client = running
+    text: list[str] = []
+
+    def interrupted(message: dict) -> None:
+        text.append(message["content"]["prompt"])
+        manager.interrupt_kernel()  # the person stops the cell instead of typing
+
+    def printed(message: dict) -> None:
+        if message["msg_type"] == "stream":
+            text.append(message["content"]["text"])
+
+    client.execute_interactive(
+        '%%logo --quiet\nmake "kept 1\nquestion [Stop me?]\nmake "kept 2',
+        allow_stdin=True,
+        stdin_hook=interrupted,
+        output_hook=printed,
+        timeout=REPLY_SECONDS,
+    )
+    assert text[0] == "Stop me? "
+    assert "Stopped!" in "".join(text[1:])
+    assert "Traceback" not in "".join(text)
+    assert run_cell(client, "%%logo --quiet\nprint :kept", None)[0] == "1\n"
+
+
+def test_a_process_the_widget_runs_after_its_cell_cannot_read(kernel: Any) -> None:
+    run_cell(kernel, '%%logo --quiet --reset\nnewturtle "t\nt, forever [fd readword]', [])
+    advance = (
+        "from mwturtle.notebook import project\n"
+        "from mwturtle.notebook.messages import link_for\n"
+        "print(link_for(project()).advance(project().page.name, 0, 1), end='')"
+    )
+    text, prompts = run_cell(kernel, advance, ["never asked"])
+    assert prompts == []
+    assert "t (tick 1): line 2, column 16: readword can't read here" in text
