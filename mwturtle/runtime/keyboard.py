@@ -2,10 +2,10 @@
 question).
 
 The runtime reads through a `ReadLine`, a callable given the prompt that gives back one typed
-line without its end, or None at the end of input (NotImplementedError: nobody can type
-there, as IPython's when the front end sends no input). Whoever runs the project provides it: the
-command line reads standard input, the `%%logo` magic the kernel's (Jupyter's input request,
-as `input()` in a cell). With none, reading is an error: nobody can type.
+line without its end, or None at the end of input; it raises NotImplementedError where
+nobody can type (IPython does when the front end sends no input). Whoever runs the project
+provides it: the command line reads standard input, the `%%logo` magic the kernel's
+(Jupyter's input request, as `input()` in a cell). With none, a read is an error.
 
 A read blocks whatever runs it; in a process, the whole tick waits for the line, as
 MicroWorlds' question dialog holds the page. Every line read is kept in `typed`, so a
