@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 from ..errors import LogoError
 from ..language.sourcemap import Frames
 from ..language.values import Value
+from .keyboard import Keyboard
 from .namespace import GeneratedCodeRuntime
 from .variables import Bindings, Variables
 
@@ -79,6 +80,7 @@ class Runtime(GeneratedCodeRuntime, Protocol):
     main_bindings: Bindings
     # Counts definitions: code compiled in an older generation is compiled again.
     generation: int
+    keyboard: Keyboard  # what the user types (readword, readlist, readchar, question)
     procedures: dict[str, Procedure]
     buried: set[str]  # the names `bury` hides from the workspace listings
     primitives: dict[str, Primitive]

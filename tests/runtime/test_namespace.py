@@ -18,8 +18,8 @@ from types import CodeType, FunctionType, ModuleType
 
 import pytest
 
-from mwturtle.language import compiler as compiler_module
 from mwturtle.language import binding, forms, interface, nesting
+from mwturtle.language import compiler as compiler_module
 from mwturtle.language.reader import read
 from mwturtle.runtime import namespace as contract
 from mwturtle.runtime.interpreter import Interpreter
