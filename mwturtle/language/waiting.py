@@ -85,3 +85,19 @@ def _clauses(
             trees.extend(treeify(list(key.items), arity_of, local_names))
         trees.extend(treeify(instructions, arity_of, local_names))
     return trees
+
+
+def procedures_that_wait(calls: dict[str, frozenset[str]]) -> frozenset[str]:
+    """The procedures that can reach `wait`, given what each calls in place: those that
+    call it (or run a list built at run time), then, to a fixed point, their callers."""
+    waiting = {
+        name for name, called in calls.items() if "wait" in called or RUNS_A_BUILT_LIST in called
+    }
+    changed = True
+    while changed:
+        changed = False
+        for name, called in calls.items():
+            if name not in waiting and called & waiting:
+                waiting.add(name)
+                changed = True
+    return frozenset(waiting)

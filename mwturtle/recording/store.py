@@ -202,6 +202,25 @@ class RecordStore:
         self._latest_x[turtles[first_row:]] = x[first_row:]
         self._latest_y[turtles[first_row:]] = y[first_row:]
 
+    def _replace_frame_of(self, tick: int) -> None:
+        """One frame a tick: a frame for the tick of the last one stored replaces it (a
+        page writes out a tick still running when its recording is read)."""
+        last = self._frames.length - 1
+        if last < 0 or self._frame_tick(last) != tick:
+            return
+        start, stop = self._row_range(last)
+        self._frames.drop_back(1)
+        self._rows.drop_back(stop - start)
+        self._latest_x[:] = np.nan
+        self._latest_y[:] = np.nan
+        if last > 0:  # moves start from the frame now latest, until the new one comes
+            start, stop = self._row_range(last - 1)
+            self._remember_latest_frame(
+                self._rows.column("turtle", start, stop).astype(np.int64),
+                self._rows.column("x", start, stop),
+                self._rows.column("y", start, stop),
+            )
+
     # --- the tables beyond version 1's ------------------------------------------------
 
     def add_records(self, table: str, tick: int | None, **columns: ArrayLike) -> None:

@@ -37,7 +37,7 @@ from ..language.reader import read, tokens_of_value
 from ..language.sourcemap import Frames, locate
 from ..language.treeify import Arity
 from ..language.values import Value, show_form
-from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place
+from ..language.waiting import RUNS_A_BUILT_LIST, calls_in_place, procedures_that_wait
 from .interrupts import Interrupts
 from .keyboard import Keyboard, ReadLine
 from .listcache import ListCache, value_key
@@ -217,18 +217,7 @@ class Interpreter(Environment, Generic[WorldT]):
             local_names = frozenset(definition.names)
             defaults = [token for input_ in definition.optional for token in input_.tokens]
             calls[name] = self._calls_in_place([*defaults, *definition.body], local_names)
-        waiting = {
-            name for name, called in calls.items()
-            if "wait" in called or RUNS_A_BUILT_LIST in called
-        }
-        changed = True
-        while changed:
-            changed = False
-            for name, words in calls.items():
-                if name not in waiting and words & waiting:
-                    waiting.add(name)
-                    changed = True
-        return frozenset(waiting)
+        return procedures_that_wait(calls)
 
     def define(self, definition: Definition, *, start_generation: bool = True) -> None:
         """Adds or replaces a procedure; primitives cannot be redefined."""
