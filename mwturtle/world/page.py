@@ -66,6 +66,7 @@ class Page:
         self.current: Turtle | None = None
         self.latest: Turtle | None = None
         self.scheduler = Scheduler(runtime)
+        self._interrupts = runtime.interrupts
         # The recording is a later stage of the pipeline: the project hands in how to make
         # one (mwturtle.recording.Recording), so the world never imports it.
         self._recording = make_recording(width, height)
@@ -368,7 +369,9 @@ class Page:
         """Writes what the page holds into its recording, in one bulk append."""
         if not self._segments and not self._frames:
             return
-        # Forgotten only once written: a batch the recording refuses is still here.
-        self._recording.add_tick_rows(self._segments, self._frames)
-        self._segments.clear()
-        self._frames.clear()
+        # Forgotten only once written: a batch the recording refuses is still here. Held off
+        # an interrupt: one between the append and the forgetting would write them twice.
+        with self._interrupts.held():
+            self._recording.add_tick_rows(self._segments, self._frames)
+            self._segments.clear()
+            self._frames.clear()

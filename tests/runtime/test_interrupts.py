@@ -28,6 +28,7 @@ import pytest
 import mwturtle
 from mwturtle import Project
 from mwturtle.errors import LogoError
+from mwturtle.recording import Recording
 from mwturtle.runtime.interpreter import Interpreter
 
 ROOT = Path(__file__).parents[2]
@@ -275,3 +276,34 @@ def test_an_interrupt_while_a_recomputation_builds_its_fresh_project_is_stopped(
     assert ended == "stopped"
     assert (project.page.tick, project.page.recording.to_bytes(), project.interpreter) == before
     assert project.run("print :k") == "5\n"
+
+
+def test_an_interrupt_as_the_page_writes_out_its_rows_neither_loses_nor_repeats_them() -> None:
+    """The signal arrives just as the bulk append returns, before the page forgets what it
+    held (found by the long fuzz run): the rows are written once, and the recording reads."""
+    project = Project()
+    project.run(WALK, ticks=5)
+    page = project.page
+    interrupts = project.interpreter.interrupts
+
+    def on_return(frame: FrameType, event: str, _arg: Any) -> Any:
+        if event == "return":
+            sys.settrace(None)
+            interrupts._handle(signal.SIGINT, None)  # as if the signal were taken here
+        return on_return
+
+    def at_the_append(frame: FrameType, event: str, _arg: Any) -> Any:
+        if event == "call" and frame.f_code is Recording.add_tick_rows.__code__:
+            return on_return
+        return None
+
+    sys.settrace(at_the_append)
+    try:
+        with pytest.raises(LogoError) as stopped:
+            project.interpreter.guarded(page.flush)
+    finally:
+        sys.settrace(None)
+    assert stopped.value.kind == "stopped"
+    uninterrupted = Project()
+    uninterrupted.run(WALK, ticks=5)
+    assert page.recording.to_bytes(0) == uninterrupted.page.recording.to_bytes(0)
