@@ -165,6 +165,9 @@ def test_a_procedure_text_template_is_a_procedure_of_its_own() -> None:
         ("iftrue [print 1]", "iftrue without test"),
         ("print case 1 [[]]", "Empty CASE clause"),
         ("print map 5 [1]", "map doesn't like 5 as input"),
+        # A count that is not a number of steps (found by the long fuzz run).
+        ("show cascade.2 (-1e400 * 0) [?] 1 [?] 2", "cascade.2 doesn't like nan as input"),
+        ("show cascade (1e400) [?] 1", "cascade doesn't like inf as input"),
     ],
 )
 def test_template_mistakes_are_logo_errors(program: str, message: str) -> None:

@@ -11,6 +11,7 @@ them leave the procedure that runs the loop, as UCBLogo's macros do. Templates a
 from __future__ import annotations
 
 import itertools
+import math
 from typing import Any
 
 from ...errors import LogoError
@@ -293,7 +294,7 @@ def _cascade(runtime: Runtime, name: str, limit: Value, inputs: tuple) -> Steps:
     count = None
     if type(limit) is not tuple:
         count = number(name, limit)
-        if count < 0:
+        if not 0 <= count < math.inf:  # NaN too
             raise doesnt_like(name, limit)
     step = 1
     while True:
