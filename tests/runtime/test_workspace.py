@@ -85,3 +85,9 @@ def test_erase_and_po_refuse_primitives_and_unknown_names() -> None:
         with pytest.raises(LogoError) as caught:
             project.run(source)
         assert caught.value.message == message
+
+
+def test_a_procedure_named_twice_is_erased_once() -> None:
+    """`erase [p0 p0]` (found by the long fuzz run: it was an internal error)."""
+    project = Project()
+    assert project.run('to p0\nprint 1\nend\nerase [p0 p0]\nprint procedure? "p0') == "false\n"

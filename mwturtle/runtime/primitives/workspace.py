@@ -125,7 +125,7 @@ def erase(runtime: Runtime, names: Value) -> None:
     procedures, variables = _targets("erase", names)
     for name in procedures:
         definition_of(runtime, "erase", name)  # a primitive or an unknown name: its error
-    for name in procedures:
+    for name in dict.fromkeys(procedures):  # a name given twice is erased once
         runtime.undefine(name)
     for name in variables:
         runtime.variables.pop(name, None)
