@@ -20,6 +20,7 @@ from ...language.waiting import EVERY_INPUT, LAST_INPUT
 from ..operators import op_add
 from ..ports import Runtime
 from . import Steps, doesnt_like, primitive
+from .lists import sentence
 from .logic import truth
 from .math import integer, number
 from .templates import TemplateLoop, bind, run_template, unbind
@@ -212,13 +213,7 @@ def map_se(runtime: Runtime, template: Value, *lists: Value) -> Steps:
     """map.se [template] list: the sentence of what the template outputs for each item
     (lists are joined, words are items)."""
     results, _first = yield from _mapped(runtime, "map.se", template, lists)
-    joined: list[Value] = []
-    for result in results:
-        if type(result) is tuple:
-            joined.extend(result)
-        else:
-            joined.append(result)
-    return tuple(joined)
+    return sentence(*results)
 
 
 def _passing(runtime: Runtime, name: str, template: Value, items: Any, first_only: bool) -> Steps:
