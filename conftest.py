@@ -37,10 +37,10 @@ def pytest_ignore_collect(collection_path: Path, config: pytest.Config) -> bool 
 
 @pytest.fixture(autouse=True)
 def _interrupt_handling_restored() -> Iterator[None]:
-    """Each test leaves SIGINT's handler and the unraisable hook as it found them. The tests
-    that interrupt a run at every point of its start and end can leave a dead interpreter's
-    handler in place, which takes every later Ctrl-C for a run that is not there (a later
-    sweep's interrupt test then waited for ever)."""
+    """Each test leaves SIGINT's handler and the unraisable hook as it found them. A safety
+    net: a dead interpreter's handler left in place would take every later Ctrl-C for a run
+    that is not there (it happened once, and a later sweep's interrupt test waited for
+    ever; tests/runtime/test_interrupts.py now checks the handler is put back)."""
     handler, hook = signal.getsignal(signal.SIGINT), sys.unraisablehook
     yield
     if threading.current_thread() is threading.main_thread() and handler is not None:

@@ -45,6 +45,7 @@ class Interrupts:
         self._previous: Any = None
         self._previous_unraisable: Any = None
         self._in_hook = False
+        self._starting = False
 
     def watching(self) -> _Watching:
         """Installs the handler for as long as Logo runs (nested uses are one)."""
@@ -75,11 +76,14 @@ class Interrupts:
         return function()
 
     def _handle(self, _signum: int, frame: FrameType | None) -> None:
-        if not self._watching:
-            return  # the handler is being taken down as the run ends: the run is over
-        if self._watching and self._in_hook:
+        if self._in_hook:
             return  # it is being sent again already
-        if self._watching and (self.holding or not _in_run_body(frame)):
+        if not self._watching:
+            # Put in, not yet counted: the run is starting, and is stopped as its body
+            # begins. Otherwise the handler is being taken down as the run ends: it is over.
+            self.pending = self.pending or self._starting
+            return
+        if self.holding or not _in_run_body(frame):
             self.pending = True
             return
         raise KeyboardInterrupt
@@ -112,32 +116,45 @@ class Interrupts:
 
 
 class _Watching:
+    """The outermost use puts the handler in and takes it out; nested ones only count.
+
+    An interrupt can land in a nested use's `__exit__` (or just before it is called), inside
+    the outer run's body, and skip its count: so the outermost use does not trust the count
+    but ends the watching itself. Each step is ordered so that wherever an interrupt lands,
+    the handler and the unraisable hook are either both in place or both as they were."""
+
     def __init__(self, interrupts: Interrupts) -> None:
         self.interrupts = interrupts
+        self.outermost = False
 
     def __enter__(self) -> None:
         interrupts = self.interrupts
-        interrupts._watching += 1
-        if interrupts._watching == 1:
+        if not interrupts._watching:
+            self.outermost = True
             # A run starts clean, whatever an earlier one cut short.
             interrupts.holding, interrupts.pending = 0, False
             if threading.current_thread() is threading.main_thread():
+                interrupts._previous_unraisable = sys.unraisablehook
+                interrupts._starting = True
                 previous = signal.signal(signal.SIGINT, interrupts._handle)
                 # A handler set from C reads as None: Python's own is put back then.
                 interrupts._previous = previous or signal.default_int_handler
-                interrupts._previous_unraisable = sys.unraisablehook
                 sys.unraisablehook = interrupts._unraisable
+        interrupts._watching += 1
+        interrupts._starting = False
 
     def __exit__(self, *_exc: object) -> None:
         interrupts = self.interrupts
-        interrupts._watching -= 1
-        if interrupts._watching == 0:
-            if interrupts._previous is not None:
-                signal.signal(signal.SIGINT, interrupts._previous)
-                interrupts._previous = None
-                sys.unraisablehook = interrupts._previous_unraisable
-                interrupts._previous_unraisable = None
-            interrupts.holding, interrupts.pending = 0, False
+        if not self.outermost:
+            interrupts._watching -= 1
+            return
+        interrupts._watching = 0  # from here the handler lets an interrupt go: the run is over
+        interrupts.holding, interrupts.pending = 0, False
+        previous, interrupts._previous = interrupts._previous, None
+        if previous is not None:
+            sys.unraisablehook = interrupts._previous_unraisable
+            interrupts._previous_unraisable = None
+            signal.signal(signal.SIGINT, previous)  # last: a Ctrl-C after it is the caller's
 
 
 class _Held:

@@ -256,10 +256,14 @@ def test_an_interrupt_where_a_run_begins_or_ends_never_escapes_it(source: str, t
     _, points = run_interrupted_at(Project(), source, ticks, 10**9, _where_runs_begin_and_end)
     assert points > 50
     endings = set()
+    handler, hook = signal.getsignal(signal.SIGINT), sys.unraisablehook
     for point in range(points):
         project = Project()
         ended, _ = run_interrupted_at(project, source, ticks, point, _where_runs_begin_and_end)
         endings.add(ended)
+        # Found so: an interrupt in a nested run's `__exit__` skipped its count, and the
+        # outer run left its handler in place, taking every later Ctrl-C for a dead run.
+        assert (signal.getsignal(signal.SIGINT), sys.unraisablehook) == (handler, hook), point
         assert project.run("print 1 + 1") == "2\n", point
     assert "stopped" in endings  # the interrupt inside the body stops the run
     assert endings <= {"stopped", "ok", "doesnt_like"}
