@@ -33,27 +33,11 @@ def chapter() -> Chapter:
     return Chapter(STEM)
 
 
-# --- the chapter's shape ----------------------------------------------------------------------
+# --- the chapter's own claims about its shape (the shape itself: test_chapter_shape.py) ----
 
 
-def test_the_chapter_has_the_books_shape(chapter: Chapter) -> None:
-    first = chapter.cells[0].source
-    assert first.startswith("# 6. Drag and resonance\n")
-    for part in ("**Goals.**", "**You need.**", "> **Units.** A tick is 1/60 s"):
-        assert part in first
-    headings = [
-        line
-        for cell in chapter.cells
-        if cell.cell_type == "markdown"
-        for line in cell.source.splitlines()
-        if line.startswith("## ")
-    ]
-    order = ["## Things to notice", "## Things to try", "## Extending the model"]
-    order += ["## For the teacher", "## Exercises", "## Solutions"]
-    assert [heading for heading in headings if heading in order] == order
-    assert headings[-len(order) :] == order, "the closing sections come after the main ones"
-    predictions = [c for c in chapter.cells if "> **Predict first.**" in c.source]
-    assert len(predictions) >= 5
+def test_the_teachers_note_meets_heavier_bodies_falling_faster(chapter: Chapter) -> None:
+    assert chapter.cells[0].source.startswith("# 6. Drag and resonance\n")
     teacher = chapter.text("## For the teacher")
     assert "**Heavier bodies fall faster**" in teacher and "the return is slower" in teacher
 

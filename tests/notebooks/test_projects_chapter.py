@@ -85,33 +85,13 @@ def width(outline: list[np.ndarray]) -> float:
     return float(xs.max() - xs.min())
 
 
-# --- the chapter's shape -------------------------------------------------------------------
+# --- the chapter's own claims (its shape: test_chapter_shape.py, with every chapter's) ----------
 
 
-def test_the_chapter_has_the_books_shape(chapter) -> None:
+def test_the_cover_is_the_ball_bouncing_off_the_red_floor(chapter) -> None:
+    # The chapter's shape itself is checked with every chapter's by test_chapter_shape.py.
     book, _ran = chapter
-    first = book.cells[0].source
-    assert first.startswith("# 7. MicroWorlds projects\n")
-    for part in ("**Goals.**", "**You need.**", "> **Units.** A tick is 1/60 s"):
-        assert part in first
-    headings = [
-        line
-        for cell in book.cells
-        if cell.cell_type == "markdown"
-        for line in cell.source.splitlines()
-        if line.startswith("## ")
-    ]
-    tail = [
-        "## Things to notice",
-        "## Things to try",
-        "## Extending the model",
-        "## For the teacher",
-        "## Exercises",
-        "## Solutions",
-    ]
-    assert headings[-len(tail) :] == tail
-    predictions = sum(cell.source.count("> **Predict first.**") for cell in book.cells)
-    assert predictions >= 4
+    assert book.cells[0].source.startswith("# 7. MicroWorlds projects\n")
     covers = [cell for cell in book.cells if "cover" in cell.metadata.get("tags", [])]
     assert len(covers) == 1 and "colorunder = 15" in covers[0].source
 
