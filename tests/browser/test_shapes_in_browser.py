@@ -31,6 +31,26 @@ PNG = (
 )
 
 
+def shown(page: Any) -> np.ndarray:
+    """The player's canvas as an RGB array (the page's white where nothing is drawn)."""
+    seen = page.evaluate(PIXELS, 0)
+    assert (seen["width"], seen["height"]) == (640, 480)  # (a device pixel ratio of 1)
+    canvas = np.full((480, 640, 3), 255, np.uint8)
+    for x, y, red, green, blue in seen["points"]:
+        canvas[y, x] = (red, green, blue)
+    return canvas
+
+
+def ink_shared(page: Any, canvas: np.ndarray) -> tuple[int, float]:
+    """How many pixels the player or the kernel's PNG of the same tick ink, and which share
+    of them both ink (bar the anti-aliased edges, PIXELS' own rule)."""
+    png = base64.b64decode(kernel_says(page, PNG).strip())
+    picture = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+    canvas_ink, picture_ink = (canvas < 235).any(axis=2), (picture < 235).any(axis=2)
+    either = int((canvas_ink | picture_ink).sum())
+    return either, float((canvas_ink & picture_ink).sum()) / max(either, 1)
+
+
 def test_a_shaped_turtle_and_a_stamp_show_on_the_canvas(browser: Any, lab: Lab) -> None:
     page = open_and_run(browser, lab, "dressed.ipynb", ["%load_ext mwturtle", DRESSED])
     try:
@@ -40,11 +60,7 @@ def test_a_shaped_turtle_and_a_stamp_show_on_the_canvas(browser: Any, lab: Lab) 
             timeout=WAIT_MS,
         )
         assert page.evaluate(f"() => {view()}.player.marksDrawn") == 1
-        seen = page.evaluate(PIXELS, 0)
-        assert (seen["width"], seen["height"]) == (640, 480)  # (a device pixel ratio of 1)
-        canvas = np.full((480, 640, 3), 255, np.uint8)
-        for x, y, red, green, blue in seen["points"]:
-            canvas[y, x] = (red, green, blue)
+        canvas = shown(page)
         # The stamp: a red disc of radius 20 at page [-100 0], pixel (220, 240).
         assert tuple(canvas[240, 220]) == (220, 40, 35)
         assert tuple(canvas[240, 236]) == (220, 40, 35)
@@ -52,14 +68,10 @@ def test_a_shaped_turtle_and_a_stamp_show_on_the_canvas(browser: Any, lab: Lab) 
         # The turtle: a blue rocket at page [100 0] pointing east, its orange flame west.
         assert tuple(canvas[240, 420]) == (40, 70, 200)
         assert tuple(canvas[240, 392]) == (245, 130, 30)
-        # The player and the kernel's PNG ink the same pixels (bar the anti-aliased edges).
-        png = base64.b64decode(kernel_says(page, PNG).strip())
-        picture = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
-        inked = lambda image: (image < 235).any(axis=2)  # noqa: E731 - PIXELS' own rule
-        both = (inked(canvas) & inked(picture)).sum()
-        either = (inked(canvas) | inked(picture)).sum()
+        # The player and the kernel's PNG ink the same pixels.
+        either, shared = ink_shared(page, canvas)
         assert either > 1500
-        assert both / either > 0.9
+        assert shared > 0.9
         assert page_errors(page) == []
     finally:
         page.close()
@@ -83,17 +95,10 @@ def test_a_crowd_is_drawn_as_the_kernel_draws_it(browser: Any, lab: Lab) -> None
             f" && {view()}.player.lastDrawn.turtles === 300 && !{view()}.dirty",
             timeout=WAIT_MS,
         )
-        seen = page.evaluate(PIXELS, 0)
-        canvas = np.full((480, 640, 3), 255, np.uint8)
-        for x, y, red, green, blue in seen["points"]:
-            canvas[y, x] = (red, green, blue)
-        png = base64.b64decode(kernel_says(page, PNG).strip())
-        picture = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
-        inked = lambda image: (image < 235).any(axis=2)  # noqa: E731 - PIXELS' own rule
-        both = (inked(canvas) & inked(picture)).sum()
-        either = (inked(canvas) | inked(picture)).sum()
+        canvas = shown(page)
+        either, shared = ink_shared(page, canvas)
         assert either > 300 * 40  # every turtle inks tens of pixels
-        assert both / either > 0.9
+        assert shared > 0.9
         # Both looks are there: a third of the turtles blue.
         blue = (canvas[:, :, 2] > 150) & (canvas[:, :, 0] < 100)
         assert blue.sum() > 100 * 20
