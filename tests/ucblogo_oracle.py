@@ -269,8 +269,14 @@ def _parse_case(index: int, chunk: str) -> CaseResult:
     )
 
 
+# No case of the suite is meant to hang (each test calls a hung case its own mistake), so the
+# watchdog's wait costs nothing in a good run: it is long enough that a heavy case on a machine
+# at load 16 (a deep list recursion took over 10 s so) is not taken for a hang.
+CASE_TIMEOUT = 60.0
+
+
 def run_ucblogo_results(
-    cases: Sequence[str], *, case_timeout: float = 10.0, total_timeout: float = 600.0
+    cases: Sequence[str], *, case_timeout: float = CASE_TIMEOUT, total_timeout: float = 600.0
 ) -> list[CaseResult]:
     """Run every case in as few UCBLogo processes as possible; one `CaseResult` per case.
 
