@@ -1,7 +1,8 @@
 """The player as part of Jupyter, in a real JupyterLab: the status line reads in the dark
 theme (contrast from the computed styles), the canvas follows a 700 px panel (no horizontal
 scroll), space plays and pauses, a zoomed trail keeps its width in canvas pixels, every
-control has an accessible name; and the offline HTML player has the same chrome."""
+control has an accessible name (by the DOM's rules, and in Chromium's own accessibility tree);
+and the offline HTML player and Notebook 7 have the same chrome."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from typing import Any
 import pytest
 from PIL import Image
 
+from mwturtle import Project
 from tests.browser.conftest import Lab
 from tests.browser.test_notebook_in_browser import WAIT_MS, open_and_run, page_errors, view
 
@@ -53,6 +55,9 @@ CONTRAST = """(element) => {
   return {ratio: (high + 0.05) / (low + 0.05), ink, under};
 }"""
 
+# The n-th figure of the notebook in front.
+FIGURE = "window.jupyterapp.shell.currentWidget.node.querySelectorAll('.mwturtle-page')[INDEX]"
+
 # The accessible name of each control in the figure, as the DOM gives it (aria-label,
 # aria-labelledby, a <label>, the text, the title): [tag, name] for each.
 NAMES = """(root) => [
@@ -67,6 +72,47 @@ NAMES = """(root) => [
   return [node.tagName.toLowerCase() + action, name.trim()];
 })"""
 
+# The roles a user operates or reads as one thing: each needs a name of its own.
+NAMED_ROLES = {
+    *("button", "checkbox", "combobox", "group", "image", "img", "link", "list", "listbox"),
+    *("radio", "slider", "spinbutton", "switch", "textbox"),
+}
+
+
+def accessibility_tree(page: Any, element: str) -> list[tuple[str, str]]:
+    """Chromium's own accessibility tree under the element `element` (a JS expression):
+    (role, computed name) of each node it does not ignore."""
+    session = page.context.new_cdp_session(page)
+    try:
+        session.send("Accessibility.enable")
+        found = session.send("Runtime.evaluate", {"expression": element})
+        tree = session.send("Accessibility.queryAXTree", {"objectId": found["result"]["objectId"]})
+    finally:
+        session.detach()
+    return [
+        (node["role"]["value"], str(node.get("name", {}).get("value", "")).strip())
+        for node in tree["nodes"]
+        if not node.get("ignored")
+    ]
+
+
+def assert_every_control_named(page: Any, element: str) -> list[tuple[str, str]]:
+    """Every node of a role that needs a name has one, in Chromium's tree; the icons are
+    not in it (the button carries the name)."""
+    tree = accessibility_tree(page, element)
+    unnamed = [role for role, name in tree if role in NAMED_ROLES and not name]
+    assert unnamed == [], tree
+    assert not any(role in {"graphics-document", "svg", "SVGRoot"} for role, _ in tree), tree
+    # each button on screen is in the tree under its name (a hidden one is in neither)
+    buttons = page.evaluate(
+        f"""() => [...({element}).querySelectorAll('button')]
+                 .filter((button) => button.checkVisibility())
+                 .map((button) => button.getAttribute('aria-label'))"""
+    )
+    assert sorted(name for role, name in tree if role == "button") == sorted(buttons), tree
+    return tree
+
+
 # The ink across canvas column `x` between rows y0 and y1: the sum of darkness (0 white, 1
 # black) of each pixel, so an anti-aliased edge counts for what it covers.
 INK_ACROSS = """([index, x, y0, y1]) => {
@@ -79,6 +125,22 @@ INK_ACROSS = """([index, x, y0, y1]) => {
   }
   return ink;
 }"""
+
+
+# Keep the pixels of canvas `index` (window.__kept), then give the pixels that differ from
+# them by more than a faint blend: [x, y] in canvas pixels.
+KEEP = """(index) => { const canvas = window.jupyterapp.shell.currentWidget.node
+    .querySelectorAll('.mwturtle-canvas')[index];
+  window.__kept = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data; }"""
+CHANGED = """(index) => { const canvas = window.jupyterapp.shell.currentWidget.node
+    .querySelectorAll('.mwturtle-canvas')[index];
+  const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+  const changed = [];
+  for (let i = 0; i < data.length; i += 4) {
+    const differs = [0, 1, 2].some((c) => Math.abs(data[i + c] - window.__kept[i + c]) > 40);
+    if (differs) changed.push([(i / 4) % canvas.width, Math.floor(i / 4 / canvas.width)]);
+  }
+  return changed; }"""
 
 
 @pytest.fixture(scope="module")
@@ -210,6 +272,55 @@ def test_a_zoomed_trail_keeps_its_width_in_canvas_pixels(chrome_page: Any) -> No
     page.evaluate(f"() => {view(0)}.act('page-view')")
 
 
+def test_names_beside_the_turtles_and_axes_through_the_origin(chrome_page: Any) -> None:
+    """On the real canvas: the names toggle writes ink right of each turtle and nowhere
+    else; the axes toggle draws the two lines through the origin, across the canvas."""
+    page = chrome_page
+    figure = page.locator(".mwturtle-page").nth(1)
+    page.evaluate(f"() => {view(1)}.seek(100)")
+    page.wait_for_function(f"() => {view(1)}.player.lastDrawn.tick === 100", timeout=WAIT_MS)
+    assert page.evaluate("devicePixelRatio") == 1
+    # E7 at tick 100 (the Python recording): a at (-50, -50.5), b at (-50, -100.5).
+    project = Project()
+    project.run(E7.split("\n", 1)[1], ticks=300)
+    recording = project.page.recording
+    turtles = [recording.page_pose_of(recording.index_of(name), 100) for name in "ab"]
+    places = [(320 + pose.x, 240 - pose.y) for pose in turtles if pose is not None]
+    toggles = {name: figure.locator(f"button[data-action={name}]") for name in ("names", "axes")}
+    try:
+        page.evaluate(KEEP, 1)
+        toggles["names"].click()
+        page.wait_for_timeout(300)
+        names = page.evaluate(CHANGED, 1)
+
+        def beside(x: int, y: int, place: tuple[float, float]) -> bool:
+            return place[0] < x < place[0] + 40 and abs(y - place[1]) < 16
+
+        near = [[x, y] for x, y in names if any(beside(x, y, place) for place in places)]
+        print(f"names: {len(names)} pixels changed, {len(near)} right of a turtle")
+        assert len(names) > 20 and len(near) == len(names), names
+        for place in places:
+            assert any(beside(x, y, place) for x, y in names), place
+        toggles["names"].click()
+        page.wait_for_timeout(300)
+        assert page.evaluate(CHANGED, 1) == [], "names off: the picture as it was"
+        toggles["axes"].click()
+        page.wait_for_timeout(300)
+        axes = page.evaluate(CHANGED, 1)
+        on_row = sorted(x for x, y in axes if abs(y - 240) <= 1)
+        on_column = sorted(y for x, y in axes if abs(x - 320) <= 1)
+        # the lines, their ticks, and the numbers under the x axis and right of the y axis
+        on_axes = [[x, y] for x, y in axes if 237 <= y <= 256 or 317 <= x <= 350]
+        print(f"axes: {len(axes)} pixels changed, {len(on_axes)} on the axes or their numbers")
+        assert on_row[0] < 10 and on_row[-1] > 630 and on_column[0] < 10 and on_column[-1] > 470
+        assert len(on_axes) == len(axes), [point for point in axes if point not in on_axes]
+    finally:
+        for name, toggle in toggles.items():
+            if toggle.get_attribute("aria-pressed") == "true":
+                toggle.click()
+            assert toggle.get_attribute("aria-pressed") == "false", name
+
+
 def test_every_control_has_an_accessible_name(chrome_page: Any) -> None:
     page = chrome_page
     figure = page.locator(".mwturtle-page").nth(1)
@@ -224,6 +335,12 @@ def test_every_control_has_an_accessible_name(chrome_page: Any) -> None:
     assert figure.get_by_role("slider", name="timeline (tick)").count() == 1
     legend = figure.locator(".mwturtle-legend li").all_text_contents()
     assert legend == ["t (hidden)", "a", "b"], "the page's turtles, the line's too"
+    tree = assert_every_control_named(page, FIGURE.replace("INDEX", "1"))
+    assert ("list", "turtles") in tree and ("combobox", "seen from") in tree
+    assert ("button", "restart playback (Home)") in tree
+    assert ("button", "download a PNG picture of what is on screen") in tree
+    assert ("image", "scale: the bar is 100 steps") in tree
+    assert [role for role, _ in tree].count("button") == 13, "9 of the player, 4 downloads"
     assert figure.locator("button[data-action=names]").get_attribute("aria-pressed") == "true"
     figure.locator("button[data-action=names]").click()
 
@@ -257,6 +374,7 @@ def test_the_offline_html_player_has_the_same_chrome(tmp_path: Path, browser: An
     assert corner.convert("L").getextrema()[1] < 80
     names = page.locator(".mwturtle-page").evaluate(NAMES)
     assert [tag for tag, name in names if not name] == [] and len(names) >= 12
+    assert_every_control_named(page, "document.querySelector('.mwturtle-page')")
     assert page.locator("svg.mwturtle-icon").count() == 9, (
         "play, restart, step, zoom out, zoom in, fit, whole page, names, axes"
     )
@@ -274,6 +392,7 @@ def test_notebook_7_gives_the_same_chrome_in_its_dark_theme(browser: Any, notebo
         print(f"Notebook 7, dark theme: status contrast {ratio['ratio']:.1f}")
         assert ratio["ratio"] >= 4.5 and max(ratio["under"]) < 80, ratio
         assert [tag for tag, name in figure.evaluate(NAMES) if not name] == []
+        assert_every_control_named(page, FIGURE.replace("INDEX", "0"))
         figure.locator("canvas").focus()
         page.keyboard.press("Home")
         page.keyboard.press("Space")

@@ -105,6 +105,25 @@ def test_no_widget_shows_the_png_only(shell: InteractiveShell) -> None:
         run(shell, "--no-widget --observer nobody", "print 1")
 
 
+def test_observer_draws_the_picture_from_that_turtle(shell: InteractiveShell) -> None:
+    """The static picture is the page seen from the turtle, with the widget and without;
+    the widget's selector opens on it."""
+    black = SQUARE.replace('"t', '"black').replace("forever", "launch [forever") + "]"
+    cell = black + '\nnewturtle "gray setpos [0 0] pd stick_to "black'
+
+    captured, widget = run(shell, "--reset --ticks 40 --observer gray", cell)
+    assert widget is not None
+    recording = widget.recording
+    gray = recording.index_of("gray")
+    seen = render_png(recording, 40, gray)
+    assert seen != render_png(recording, 40, None), "the two views differ"
+    assert base64.b64decode(captured.outputs[0].data["image/png"]) == seen
+    assert widget.observer_labels[widget.observer_choice] == "gray"
+    (static,) = run(shell, "--reset --ticks 40 --observer gray --no-widget", cell)[0].outputs
+    assert base64.b64decode(static.data["image/png"]) == seen
+    assert static.data["text/plain"].splitlines()[0] == "page page1, tick 40, seen from gray"
+
+
 def test_the_line_magic_view_takes_the_view_options(shell: InteractiveShell) -> None:
     run(shell, "--reset --ticks 30 --quiet", SQUARE)
     with capture_output() as captured:
