@@ -147,6 +147,13 @@ test("every control has an accessible name; icons are hidden from screen readers
   assert.ok(labels.includes("show the whole page (0)"));
   assert.ok(labels.includes("seen from"));
   for (const button of all(view.toolbarRow).filter((node) => node.tagName === "BUTTON")) assert.match(button.innerHTML ?? "", /aria-hidden="true"/, JSON.stringify(button.attributes));
+  // Each button's tooltip says what it does, and its key where it has one.
+  const titles = Object.fromEntries(all(view.toolbarRow).filter((node) => node.tagName === "BUTTON").map((button) => [button.getAttribute("data-action") ?? button.getAttribute("data-export"), button.getAttribute("title")]));
+  assert.equal(titles.play, "play (space)");
+  assert.equal(titles.reset, "restart playback (Home)");
+  assert.equal(titles.fit, "fit what is drawn (f)");
+  assert.equal(titles.png, "download a PNG picture of what is on screen");
+  for (const [action, title] of Object.entries(titles)) assert.ok(title && title.length > 3, `${action} has no tooltip`);
 });
 
 test("the theme: JupyterLab's variables first, then VS Code's, then light or dark fallbacks", () => {
