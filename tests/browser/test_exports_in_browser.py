@@ -2,7 +2,7 @@
 playhead at tick 40 and the view zoomed in, each button downloads a file that opens: the PNG
 decodes and shows the zoomed picture of tick 40, the SVG parses, the GIF has frames, and the
 HTML player plays offline (no network request), opening at tick 40 and zoomed as the view
-was, and says why the run ended."""
+was, and says why the run ended; "seen from" a turtle, the PNG is the page from that turtle."""
 
 from __future__ import annotations
 
@@ -17,6 +17,7 @@ import pytest
 from PIL import Image
 
 from mwturtle import Project
+from mwturtle.views.layout import Viewport
 from mwturtle.views.png import render_png
 from mwturtle.views.svg import render_svg
 from tests.browser.conftest import Lab
@@ -146,4 +147,32 @@ def test_the_html_player_plays_offline(zoomed: Any, browser: Any, tmp_path: Path
         assert errors == []
     finally:
         offline.close()
+    assert page_errors(zoomed) == []
+
+
+def test_the_png_is_seen_from_the_observer_chosen(zoomed: Any, tmp_path: Path) -> None:
+    """"seen from pen": the download is the page from the turtle, still zoomed and at tick
+    40, as Python draws it; the page again afterwards."""
+    figure = zoomed.locator(".mwturtle-page").first
+    seen_from = figure.locator("select[data-control=observer]")
+    seen_from.select_option(label="pen")
+    try:
+        zoomed.wait_for_function(f"() => {view()}.player.observer === 0", timeout=WAIT_MS)
+        assert zoomed.evaluate(f"() => {view()}.player.viewport().scale") == pytest.approx(ZOOM)
+        _name, data = download(zoomed, "png", tmp_path)
+    finally:
+        seen_from.select_option(label="page")
+    project = Project()
+    project.run(SPIRAL, ticks=120)
+    recording = project.page.recording
+    zoom = Viewport(640, 480, ZOOM, 0.0, 0.0)  # zoomed about the canvas's centre
+    image = np.asarray(Image.open(io.BytesIO(data)).convert("L"), dtype=float)
+
+    def unlike(observer: int | None) -> int:
+        """How many pixels differ from Python's picture seen from `observer`."""
+        drawn = Image.open(io.BytesIO(render_png(recording, TICK, observer, viewport=zoom)))
+        return int((np.abs(np.asarray(drawn.convert("L"), dtype=float) - image) > 40).sum())
+
+    print(f"seen from pen: {unlike(0)} pixels unlike Python's, {unlike(None)} the page's")
+    assert unlike(0) == 0 and unlike(None) > 500, (unlike(0), unlike(None))
     assert page_errors(zoomed) == []
