@@ -22,6 +22,7 @@ from typing import Any
 from .errors import LogoError
 from .language.reader import read
 from .language.values import parse_number
+from .runtime.operators import fit
 
 FORMAT = "mwturtle sweep"  # the JSON's "format": what the file is
 VERSION = 1  # the JSON's "version": a later change of the fields gives a new number
@@ -295,7 +296,7 @@ def logo_value(name: str, value: Any) -> Any:
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
-        return value
+        return fit(value)  # past 64 bits a float, as Logo reads `99999999999999999999`
     if isinstance(value, float):
         if not math.isfinite(value):
             raise SweepError(f"{name}: {value} is not a number Logo has")

@@ -311,6 +311,8 @@ class Compiler:
             expr.atomic = not expr.text.endswith("()")
             kinds = {int: "int", float: "literal", str: "word", tuple: "list"}
             expr.kind = kinds.get(type(tree.value))
+            if expr.kind == "int" and tree.value >= 0:
+                expr.kind = "natural"  # the reader's ints fit in 64 bits
             return expr
         if isinstance(tree, n.VarRef):
             local = context.inputs.local(tree.name)
@@ -372,7 +374,11 @@ class Compiler:
         that is neither is an error of `caller`."""
         if isinstance(tree, n.Operator) and tree.op in BOOL_OPERATORS and tree.left is not None:
             inputs = self.inputs(fb, context, tree, [tree.left, tree.right], tree.op)
-            chosen = inline.BOOL_OPERATORS[tree.op](inline.kinds(inputs))
+            fast_path = inline.BOOL_OPERATORS.get(tree.op)
+            if fast_path is None:  # (the tests' slow compiler)
+                left, right = inputs
+                return build([BOOL_OPERATORS[tree.op], "(", left, ", ", right, ")"], tree)
+            chosen = fast_path(inline.kinds(inputs))
             return inline.write(fb, tree, chosen, inputs, BOOL_OPERATORS[tree.op])
         if isinstance(tree, n.Call):
             info = self.environment.primitive(tree.name)

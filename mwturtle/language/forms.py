@@ -174,7 +174,8 @@ def compile_repcount(compiler: Compiler, fb: FunctionBuilder, context: Context, 
                      statement: bool) -> Expr | None:
     counter = context.loop_counters[-1] if context.loop_counters else "_RT.repcount"
     expr = build([counter], call)
-    expr.kind = "int"
+    # 1, 2, ... the count, a Logo number: within 64 bits for any loop that could end.
+    expr.kind = "natural"
     expr.atomic = bool(context.loop_counters)  # the inline `repeat`'s own local
     return expr
 

@@ -27,9 +27,14 @@ from . import nodes as n
 from .sourcemap import Expr, FunctionBuilder, build
 
 # "literal" is a float written in the source (so never a NaN); "word" and "list" a word and a
-# list written there.
-NUMBER_KINDS = frozenset({"int", "float", "number", "literal"})
+# list written there; "natural" an int known to be 0 or more (a literal, `repcount`, `count`).
+NUMBER_KINDS = frozenset({"int", "natural", "float", "number", "literal"})
+INT_KINDS = frozenset({"int", "natural"})
 _INT64 = "-9223372036854775808 <= {r} <= 9223372036854775807"
+# Every int a Logo value holds fits in 64 bits (docs/decisions.md, "Numbers and words"), so
+# with n natural, x + n and n - x can only pass the upper bound, x - n only the lower.
+_ABOVE_MIN = "{r} >= -9223372036854775808"
+_BELOW_MAX = "{r} <= 9223372036854775807"
 _FIELD = re.compile(r"\{(\d+|r|f)\}")
 
 
@@ -59,13 +64,31 @@ def _number_tests(kinds: Sequence[str | None]) -> tuple[str, ...]:
     return tuple(_numeric(index) for index in reversed(unknown))
 
 
+def _one_bound(op: str, kinds: Sequence[str | None]) -> str | None:
+    """The only bound a result can pass when an input is natural and the other a Logo
+    number (so within 64 bits, or a float), or None when both can be passed."""
+    if op == "+" and "natural" in kinds:
+        return _BELOW_MAX
+    if op == "-" and kinds[1] == "natural":
+        return _ABOVE_MIN
+    if op == "-" and kinds[0] == "natural":
+        return _BELOW_MAX
+    return None
+
+
 def arithmetic(op: str, kinds: Sequence[str | None]) -> Inline:
     """+ - * between numbers: with a float the result is a float; between ints, one outside
-    64 bits becomes a float (runtime/operators.py `fit`)."""
+    64 bits becomes a float (runtime/operators.py `fit`). A float result passes the bounds
+    or is kept as it is (`float` gives back a float itself, a NaN too)."""
     tests = _number_tests(kinds)
     if {"float", "literal"} & {*kinds}:
         return Inline(f"({{0}} {op} {{1}})", tests, "{f}({0}, {1})", "float")
-    if "int" in kinds:
+    bound = _one_bound(op, kinds)
+    if bound is not None:
+        # One test of the result: the cost of a pass of `make "s :s + repcount` was mostly
+        # the two comparisons of a two-digit int with the bounds.
+        computed = f"({{r}} if {bound.replace('{r}', f'({{r}} := {{0}} {op} {{1}})')} "
+    elif INT_KINDS & {*kinds}:
         # Most likely two ints: the bounds first (a float result passes them or is kept).
         computed = f"({{r}} if {_INT64.replace('{r}', f'({{r}} := {{0}} {op} {{1}})')} "
     else:
@@ -81,7 +104,9 @@ def division(kinds: Sequence[str | None]) -> Inline:
 
 
 def negation(kinds: Sequence[str | None]) -> Inline:
-    kind = {"int": "int", "float": "float", "literal": "float"}.get(kinds[0] or "", "number")
+    kind = {"int": "int", "natural": "int", "float": "float", "literal": "float"}.get(
+        kinds[0] or "", "number"
+    )
     return Inline("(-{0})", _number_tests(kinds), "{f}({0})", kind)
 
 
@@ -97,7 +122,7 @@ def equality(negated: bool, kinds: Sequence[str | None]) -> Inline:
     never a NaN: then == alone; Python would warn of `x is 5`)."""
     if "word" in kinds or "list" in kinds:
         return Inline("{f}({0}, {1})")  # a word or list written in the source: not a number
-    if "int" in kinds or "literal" in kinds:
+    if INT_KINDS & {*kinds} or "literal" in kinds:
         same = "({0} != {1})" if negated else "({0} == {1})"
     else:
         same = "({0} != {1} and {0} is not {1})" if negated else "({0} == {1} or {0} is {1})"
@@ -145,8 +170,14 @@ PRIMITIVES: dict[tuple[str, int], MaybeFastPath] = {
         "({0} + {1})", ("{1}.__class__ is {0}.__class__ is tuple", "{0}", "{1}"),
         "{f}({0}, {1})",
     ),
-    ("count", 1): lambda kinds: Inline("len({0})", ("{0}.__class__ is tuple",), "{f}({0})", "int"),
-    ("item", 2): lambda kinds: None if kinds[1] in NUMBER_KINDS else Inline(
+    ("count", 1): lambda kinds: Inline(
+        "len({0})", ("{0}.__class__ is tuple",), "{f}({0})", "natural"
+    ),
+    # Not for a word written in the source, nor a float index written there (never an int):
+    # Python warns of `'3'[2.5 - 1]` or `(1, 2)[2.5 - 1]` as it compiles.
+    ("item", 2): lambda kinds: None if (
+        kinds[1] in NUMBER_KINDS or kinds[1] == "word" or kinds[0] == "literal"
+    ) else Inline(
         "{1}[{0} - 1]", ("{1}.__class__ is tuple", "{0}.__class__ is int", "0 < {0} <= len({1})"),
         "{f}({0}, {1})",
     ),

@@ -23,7 +23,8 @@ class Expr:
 
     text: str
     spans: list[tuple[int, int, n.Token]] = field(default_factory=list)
-    # What the compiler knows of the value: "int", "float", "number" or None (anything);
+    # What the compiler knows of the value: "int", "natural" (an int 0 or more), "float",
+    # "number", "literal", "word", "list" or None (anything);
     # `atomic` text is a constant or a local, to be written again in any order (inline.py).
     kind: str | None = None
     atomic: bool = False

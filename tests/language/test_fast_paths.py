@@ -18,6 +18,7 @@ import gc
 import itertools
 import threading
 from collections.abc import Iterator
+from typing import Any
 
 import pytest
 
@@ -28,6 +29,7 @@ from mwturtle.language.input_locals import InputLocals
 from mwturtle.runtime.collection import YOUNG_THRESHOLD
 from mwturtle.runtime.interpreter import Interpreter
 from mwturtle.runtime.primitives import Primitive, primitive
+from mwturtle.sweep_spec import logo_value
 
 # Generated code must compile without a warning (Python warns of `5[0]` or `x is 5`).
 pytestmark = pytest.mark.filterwarnings("error::SyntaxWarning")
@@ -51,15 +53,25 @@ def outcome(interpreter: Interpreter, source: str) -> tuple[str, ...]:
         return ("error", error.message, str(error.line), str(error.column), str(error.procedure))
 
 
+class SlowInterpreter(Interpreter):
+    """An interpreter whose compiler writes no fast path and reads inputs from the table:
+    switched off only while it runs, so that the fast interpreter beside it keeps them."""
+
+    def __init__(self, monkeypatch: pytest.MonkeyPatch) -> None:
+        super().__init__()
+        self.monkeypatch = monkeypatch
+
+    def run(self, *arguments: Any, **keywords: Any) -> Any:
+        with self.monkeypatch.context() as patch:
+            for table in ("OPERATORS", "BOOL_OPERATORS", "PRIMITIVES", "CONDITIONS"):
+                patch.setattr(inline, table, {})
+            patch.setattr(InputLocals, "local", lambda self, name: None)
+            return super().run(*arguments, **keywords)
+
+
 @pytest.fixture
 def slow(monkeypatch: pytest.MonkeyPatch) -> Iterator[Interpreter]:
-    """An interpreter whose compiler writes no fast path and reads inputs from the table."""
-    with monkeypatch.context() as patch:
-        for table in ("OPERATORS", "BOOL_OPERATORS", "PRIMITIVES", "CONDITIONS"):
-            patch.setattr(inline, table, {})
-        patch.setattr(InputLocals, "local", lambda self, name: None)
-        interpreter = Interpreter()
-        yield interpreter
+    yield SlowInterpreter(monkeypatch)
 
 
 def both(slow: Interpreter, definitions: str, cases: list[str]) -> None:
@@ -103,6 +115,31 @@ def test_empty_as_a_test_and_arithmetic_on_known_kinds(slow: Interpreter) -> Non
         'make "a 2 if "2 = :a [print 4] if :a = 2.0 [print 5] if -0.5 <> :a [print 6]',
     ]
     both(slow, "", cases)
+
+
+# A natural input (a literal 0 or more, `repcount`, `count`) leaves one bound to test.
+NATURAL_EDGES = [
+    "9223372036854775807", "9223372036854775805", "(-9223372036854775807 - 1)",
+    "-9223372036854775806", "0", "-3", "2.5", "1e999", "(1e999 - 1e999)", '"7', "[1]",
+]
+
+
+@pytest.mark.parametrize("value", NATURAL_EDGES)
+def test_arithmetic_with_a_natural_input_tests_one_bound(slow: Interpreter, value: str) -> None:
+    cases = [
+        f"make \"s {value} repeat 4 [make \"s :s + repcount] show :s",
+        f"make \"s {value} repeat 3 [show :s - repcount show repcount - :s]",
+        f"make \"s {value} show :s + 1 show :s - 2 show 3 - :s show 0 + :s show 5 - :s",
+        f"make \"s {value} show :s + count [1 2] show (count [1 2 3]) - :s",
+        f"make \"s {value} show :s - count [1 2]",
+    ]
+    both(slow, "", cases)
+
+
+def test_a_swept_integer_past_64_bits_is_the_float_logo_reads() -> None:
+    assert logo_value("s", 2**70) == float(2**70)
+    assert type(logo_value("s", -(2**70))) is float
+    assert type(logo_value("s", 2**63 - 1)) is int
 
 
 SCOPES = """
