@@ -81,6 +81,11 @@ class EventQueue:
             taken.append(event)
         return taken
 
+    def first_tick(self, page: str) -> int | None:
+        """The tick of the first event waiting for `page`, or None when none waits."""
+        waiting = self._waiting.get(page)
+        return waiting[0].tick if waiting else None
+
     def key_coming(self, page: str) -> bool:
         """Whether a key for `page` waits to be delivered, queued within the horizon."""
         horizon = len(self.log) if self.horizon is None else self.horizon

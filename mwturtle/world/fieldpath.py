@@ -96,6 +96,24 @@ class VectorField:
             return None
         return self._plan
 
+    def scalar_for(self, runtime: Runtime, bodies: list[Turtle]) -> ScalarField | None:
+        """The field written as Python, when `scalar_accelerations` would take it for
+        these bodies (for `freeticks.py`, which calls it itself), or None."""
+        if self.plan(runtime) is None or self._scalar is None:
+            return None
+        if len(bodies) >= self.scalar_below and (
+            sum(1 for turtle in bodies if not turtle.fixed) >= self.scalar_below
+        ):
+            return None
+        return self._scalar
+
+    def note_scalar(self, count: int) -> None:
+        """Counts evaluations `freeticks.py` made through `scalar_for`'s field, as
+        `scalar_accelerations` counts its own."""
+        if count:
+            self._fallbacks = 0
+            self.scalar_evaluations += count
+
     def scalar_accelerations(
         self, runtime: Runtime, page: Page, bodies: list[Turtle]
     ) -> list[tuple[float, float]] | None:

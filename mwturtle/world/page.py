@@ -25,6 +25,7 @@ from ..runtime.scheduler import Scheduler
 from .colors import PAGE_COLOR, color_number
 from .dynamics import Dynamics
 from .frames import IDENTITY, Pose
+from .freeticks import run_free_ticks
 from .input import deliver_input
 from .plots import Plots
 from .raster import CLEAN_KIND, LABEL_KIND, STAMP_KIND, LabelMark, Picture, SegmentMark, StampMark
@@ -539,7 +540,13 @@ class Page:
             self.record()
             if self.plots.curves:
                 self.plots.sample(self, only_new=True)
-        for _ in range(count):
+        left = count
+        while left > 0:
+            # A page of free bodies under a pure field runs its ticks in one loop.
+            left -= run_free_ticks(self, left, FLUSH_ROWS)
+            if left == 0:
+                break
+            left -= 1
             self.tick += 1
             try:
                 deliver_input(self, self.tick)  # what the user did, before the processes

@@ -1,0 +1,148 @@
+"""Ticks of a page whose only motion is a few free bodies under a pure field, in one loop.
+
+E9's tick (two planets, `field` proved pure and written as Python, no process) spent most
+of its time around the physics: the tick's input, the scheduler's round, the dynamics'
+call and its checks, the moves one by one through `bulkmove.move_few` and `Page.draw`, the
+frame through `Page.record`. When nothing but the bodies can change during the ticks asked
+for, `run_free_ticks` does the same work in one Python loop: the field's values
+(`fieldscalar.py`), the semi-implicit Euler step in the integrator's own arithmetic and
+order, each pen's segment as `Page._line` holds it, and the frame as `Page.record` notes it.
+The rows held are the same, so the recording is the same to the byte (tests compare it).
+
+Anything the loop does not know — a field that falls back (an error to place, an output
+to check), a position out of reach or not a float, an input event due — ends the loop
+before that tick changes anything: the page's general tick then runs it, and gives the
+same error at the same tick as before.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from .bulkmove import REACH, _moved
+from .dynamics import FIELD, ZERO
+from .frames import IDENTITY
+from .shapes import NORMAL_SIZE
+from .turtle import PEN_ERASE, PEN_UP
+
+if TYPE_CHECKING:
+    from .fieldscalar import ScalarField
+    from .page import Page
+    from .turtle import Turtle
+
+
+def run_free_ticks(page: Page, count: int, flush_rows: int) -> int:
+    """Runs up to `count` ticks of the page in the tight loop; gives how many it ran (0 when
+    the page is not such a page: the caller runs the rest tick by tick)."""
+    plan = _plan(page, count)
+    if plan is None:
+        return 0
+    scalar, bodies, ticks = plan
+    vector_field = page.dynamics.vector_field  # type: ignore[union-attr] # _plan saw it
+    done = 0
+    try:
+        done = _loop(page, scalar, bodies, ticks, flush_rows)
+    except BaseException:
+        page.touch()  # an interrupt: the frame of the tick it cut, as the general tick's
+        page.record()
+        raise
+    finally:
+        vector_field.note_scalar(done)
+    return done
+
+
+def _plan(page: Page, count: int) -> tuple[ScalarField, list[Turtle], int] | None:
+    """The field, the bodies and how many ticks the loop may run, or None."""
+    dynamics = page.dynamics
+    if (
+        dynamics is None
+        or page.scheduler.processes
+        or page.plots.curves
+        or page.mode != "window"
+        or page.picture is not None
+        or dynamics.integrator != "euler"
+        or dynamics.substeps != 1
+        or not dynamics.vectorize
+    ):
+        return None
+    runtime = dynamics.runtime
+    procedure = runtime.procedures.get(FIELD)
+    if procedure is None or procedure.definition is dynamics.failed_field:
+        return None
+    definition = procedure.definition
+    if definition.inputs or definition.optional or definition.rest is not None:
+        return None  # the general tick's error
+    turtles = page.turtles.values()
+    if any(t.carrier is not None or t.placement is not IDENTITY or t.passengers for t in turtles):
+        return None
+    bodies = [t for t in turtles if not t.fixed or t.velocity != ZERO]
+    scalar = dynamics.vector_field.scalar_for(runtime, bodies) if bodies else None
+    if scalar is None:
+        return None
+    due = runtime.keyboard.events.first_tick(page.name)
+    ticks = count if due is None else min(count, due - page.tick - 1)
+    return (scalar, bodies, ticks) if ticks > 0 else None
+
+
+def _loop(page: Page, scalar: ScalarField, bodies: list[Turtle], ticks: int,
+          flush_rows: int) -> int:
+    """The ticks; gives how many ran (each one wholly, or not at all)."""
+    turtles = list(page.turtles.values())
+    # The frame rows of every turtle, as `Page.record` writes them; the bodies' change.
+    rows = [
+        (t.index, t.pose.x, t.pose.y, t.pose.heading, t.size / NORMAL_SIZE, t.color, t.visible)
+        for t in turtles
+    ]
+    places = [turtles.index(body) for body in bodies]
+    background = page.background
+    # A body's pen colour, or None when its pen is up.
+    inks = [
+        None if body.pen == PEN_UP else background if body.pen == PEN_ERASE else body.color
+        for body in bodies
+    ]
+    segments, frames = page._segments, page._frames
+    h = 1.0  # the integrator's step (1 / substeps): the very arithmetic of `_euler`
+    for done in range(ticks):
+        try:
+            accelerations = scalar.accelerations(page, bodies)
+        except Exception:
+            return done  # the general tick evaluates it again, and falls back as it does
+        moves = []
+        for (ax, ay), body in zip(accelerations, bodies, strict=True):
+            vx, vy = body.velocity
+            vx, vy = vx + ax * h, vy + ay * h
+            pose = body.pose
+            x, y = pose.x + vx * h, pose.y + vy * h
+            if not (x.__class__ is float and y.__class__ is float
+                    and -REACH <= x <= REACH and -REACH <= y <= REACH):
+                return done  # `Page.move`'s error, or its conversion, in the general tick
+            moves.append((pose, x, y, (vx, vy)))
+        # Checked: the tick happens, in the order of the general tick's moves.
+        tick = page.tick = page.tick + 1
+        frame_tick, latest = page._frame_tick, page._frame_positions
+        for body, ink, place, (pose, x, y, velocity) in zip(bodies, inks, places, moves,
+                                                             strict=True):
+            body.pose = _moved(pose, x, y)
+            body.velocity = velocity
+            start = (pose.x, pose.y)
+            if ink is not None and start != (x, y):
+                # `Page._line`'s row (window mode: one piece).
+                started = tick - (latest.get(body.index) == start and frame_tick < tick)
+                segments.append((tick, started, body.index, *start, x, y, ink, body.pen_size))
+            rows[place] = (body.index, x, y, *rows[place][3:])
+        _note_frame(page, tick, rows)
+        if len(frames) + len(segments) > flush_rows:
+            page.flush()
+    return ticks
+
+
+def _note_frame(page: Page, tick: int, rows: list[tuple]) -> None:
+    """`Page.record` for a tick of the loop: the rows, unless equal to the last noted."""
+    page._frame_dirty = False
+    state = tuple(rows)
+    if state == page._last_state and page._frame_tick >= 0:
+        return
+    page._last_state = state
+    page._frames.extend([(tick, *row) for row in rows])
+    page._frame_tick = tick
+    page._frame_positions = {row[0]: (row[1], row[2]) for row in rows}
