@@ -79,12 +79,15 @@ class ScalarField:
     namespace: dict[str, Any]
     source: str = field(repr=False, default="")
 
+    def prepare(self, page: Page) -> None:
+        """Gives the written code the page's variables and turtles, before `function`."""
+        self.namespace["_V"] = self.runtime.variables
+        self.namespace["_turtles"] = page.turtles
+
     def accelerations(self, page: Page, bodies: list[Turtle]) -> list[Vector]:
         """Gives (ax, ay) for every body ([0 0] for a fixed one), or raises: the caller
         then evaluates the field turtle by turtle."""
-        namespace = self.namespace
-        namespace["_V"] = self.runtime.variables
-        namespace["_turtles"] = page.turtles
+        self.prepare(page)
         function = self.function
         isfinite = math.isfinite
         found: list[Vector] = []

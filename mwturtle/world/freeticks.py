@@ -17,6 +17,7 @@ same error at the same tick as before.
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING
 
 from .bulkmove import REACH, _moved
@@ -93,22 +94,43 @@ def _loop(page: Page, scalar: ScalarField, bodies: list[Turtle], ticks: int,
         (t.index, t.pose.x, t.pose.y, t.pose.heading, t.size / NORMAL_SIZE, t.color, t.visible)
         for t in turtles
     ]
-    places = [turtles.index(body) for body in bodies]
     background = page.background
-    # A body's pen colour, or None when its pen is up.
-    inks = [
-        None if body.pen == PEN_UP else background if body.pen == PEN_ERASE else body.color
+    # Each body: its place among the frame rows, its pen's colour (None when up), pulled.
+    plan = [
+        (
+            body,
+            turtles.index(body),
+            None if body.pen == PEN_UP else background if body.pen == PEN_ERASE else body.color,
+            not body.fixed,
+        )
         for body in bodies
     ]
     segments, frames = page._segments, page._frames
+    field, isfinite = scalar.function, math.isfinite
+    scalar.prepare(page)
     h = 1.0  # the integrator's step (1 / substeps): the very arithmetic of `_euler`
     for done in range(ticks):
-        try:
-            accelerations = scalar.accelerations(page, bodies)
-        except Exception:
-            return done  # the general tick evaluates it again, and falls back as it does
         moves = []
-        for (ax, ay), body in zip(accelerations, bodies, strict=True):
+        for body, _place, _ink, pulled in plan:
+            # `ScalarField.accelerations`: what it takes without a conversion, else the
+            # general tick's paths (a raise there, a Logo error placed turtle by turtle).
+            if pulled:
+                try:
+                    value = field(body)
+                except Exception:
+                    return done
+                if not (type(value) is tuple and len(value) == 2):
+                    return done
+                ax, ay = value
+                if not (
+                    (type(ax) is float or type(ax) is int)
+                    and (type(ay) is float or type(ay) is int)
+                    and isfinite(ax)
+                    and isfinite(ay)
+                ):
+                    return done
+            else:
+                ax, ay = ZERO
             vx, vy = body.velocity
             vx, vy = vx + ax * h, vy + ay * h
             pose = body.pose
@@ -120,29 +142,29 @@ def _loop(page: Page, scalar: ScalarField, bodies: list[Turtle], ticks: int,
         # Checked: the tick happens, in the order of the general tick's moves.
         tick = page.tick = page.tick + 1
         frame_tick, latest = page._frame_tick, page._frame_positions
-        for body, ink, place, (pose, x, y, velocity) in zip(bodies, inks, places, moves,
-                                                             strict=True):
+        changed = False
+        for (body, place, ink, _), (pose, x, y, velocity) in zip(plan, moves, strict=True):
             body.pose = _moved(pose, x, y)
             body.velocity = velocity
             start = (pose.x, pose.y)
-            if ink is not None and start != (x, y):
-                # `Page._line`'s row (window mode: one piece).
-                started = tick - (latest.get(body.index) == start and frame_tick < tick)
-                segments.append((tick, started, body.index, *start, x, y, ink, body.pen_size))
-            rows[place] = (body.index, x, y, *rows[place][3:])
-        _note_frame(page, tick, rows)
+            if start != (x, y):
+                changed = True
+                if ink is not None:
+                    # `Page._line`'s row (window mode: one piece).
+                    started = tick - (latest.get(body.index) == start and frame_tick < tick)
+                    segments.append(
+                        (tick, started, body.index, *start, x, y, ink, body.pen_size)
+                    )
+                rows[place] = (body.index, x, y, *rows[place][3:])
+        if changed:
+            # `Page.record`: the rows were the last noted (it ran at the end of the tick
+            # before), so only a move makes a new frame.
+            page._last_state = tuple(rows)
+            frames.extend([(tick, *row) for row in rows])
+            page._frame_tick = tick
+            for body, place, _, _ in plan:
+                latest[body.index] = rows[place][1:3]
         if len(frames) + len(segments) > flush_rows:
             page.flush()
     return ticks
 
-
-def _note_frame(page: Page, tick: int, rows: list[tuple]) -> None:
-    """`Page.record` for a tick of the loop: the rows, unless equal to the last noted."""
-    page._frame_dirty = False
-    state = tuple(rows)
-    if state == page._last_state and page._frame_tick >= 0:
-        return
-    page._last_state = state
-    page._frames.extend([(tick, *row) for row in rows])
-    page._frame_tick = tick
-    page._frame_positions = {row[0]: (row[1], row[2]) for row in rows}
