@@ -311,7 +311,7 @@ class Compiler:
             expr.atomic = not expr.text.endswith("()")
             kinds = {int: "int", float: "literal", str: "word", tuple: "list"}
             expr.kind = kinds.get(type(tree.value))
-            if expr.kind == "int" and tree.value >= 0:
+            if type(tree.value) is int and tree.value >= 0:
                 expr.kind = "natural"  # the reader's ints fit in 64 bits
             return expr
         if isinstance(tree, n.VarRef):

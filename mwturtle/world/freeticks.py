@@ -20,11 +20,17 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from .bulkmove import REACH, _moved
+import numpy as np
+
+from .bulkmove import REACH
 from .dynamics import FIELD, ZERO
-from .frames import IDENTITY
+from .frames import IDENTITY, Pose
 from .shapes import NORMAL_SIZE
 from .turtle import PEN_ERASE, PEN_UP
+
+isfinite = math.isfinite
+new_pose = Pose.__new__
+set_x, set_y, set_heading = (Pose.__dict__[name].__set__ for name in ("x", "y", "heading"))
 
 if TYPE_CHECKING:
     from .fieldscalar import ScalarField
@@ -41,13 +47,18 @@ def run_free_ticks(page: Page, count: int, flush_rows: int) -> int:
     scalar, bodies, ticks = plan
     vector_field = page.dynamics.vector_field  # type: ignore[union-attr] # _plan saw it
     done = 0
+    # The segments drawn, as columns in the order of a row (`Page._line`'s): held as one
+    # block, a conversion a column, where rows cost a transposition too (a fifth of E9).
+    columns: tuple[list, ...] = tuple([] for _ in range(9))
     try:
-        done = _loop(page, scalar, bodies, ticks, flush_rows)
+        done = _loop(page, scalar, bodies, ticks, flush_rows=flush_rows, columns=columns)
     except BaseException:
+        _hold(page, columns)
         page.touch()  # an interrupt: the frame of the tick it cut, as the general tick's
         page.record()
         raise
     finally:
+        _hold(page, columns)
         vector_field.note_scalar(done)
     return done
 
@@ -85,28 +96,14 @@ def _plan(page: Page, count: int) -> tuple[ScalarField, list[Turtle], int] | Non
     return (scalar, bodies, ticks) if ticks > 0 else None
 
 
-def _loop(page: Page, scalar: ScalarField, bodies: list[Turtle], ticks: int,
-          flush_rows: int) -> int:
+def _loop(page: Page, scalar: ScalarField, bodies: list[Turtle], ticks: int, *,
+          flush_rows: int, columns: tuple[list, ...]) -> int:
     """The ticks; gives how many ran (each one wholly, or not at all)."""
-    turtles = list(page.turtles.values())
-    # The frame rows of every turtle, as `Page.record` writes them; the bodies' change.
-    rows = [
-        (t.index, t.pose.x, t.pose.y, t.pose.heading, t.size / NORMAL_SIZE, t.color, t.visible)
-        for t in turtles
-    ]
-    background = page.background
-    # Each body: its place among the frame rows, its pen's colour (None when up), pulled.
-    plan = [
-        (
-            body,
-            turtles.index(body),
-            None if body.pen == PEN_UP else background if body.pen == PEN_ERASE else body.color,
-            not body.fixed,
-        )
-        for body in bodies
-    ]
-    segments, frames = page._segments, page._frames
-    field, isfinite = scalar.function, math.isfinite
+    rows, plan = _rows_and_plan(page, bodies)
+    frames = page._frames
+    append_tick, append_start, append_turtle, append_x0, append_y0, append_x1, append_y1, \
+        append_ink, append_width = (column.append for column in columns)
+    field = scalar.function
     scalar.prepare(page)
     h = 1.0  # the integrator's step (1 / substeps): the very arithmetic of `_euler`
     for done in range(ticks):
@@ -119,16 +116,9 @@ def _loop(page: Page, scalar: ScalarField, bodies: list[Turtle], ticks: int,
                     value = field(body)
                 except Exception:
                     return done
-                if not (type(value) is tuple and len(value) == 2):
+                if not (type(value) is tuple and len(value) == 2 and _finite(*value)):
                     return done
                 ax, ay = value
-                if not (
-                    (type(ax) is float or type(ax) is int)
-                    and (type(ay) is float or type(ay) is int)
-                    and isfinite(ax)
-                    and isfinite(ay)
-                ):
-                    return done
             else:
                 ax, ay = ZERO
             vx, vy = body.velocity
@@ -144,27 +134,82 @@ def _loop(page: Page, scalar: ScalarField, bodies: list[Turtle], ticks: int,
         frame_tick, latest = page._frame_tick, page._frame_positions
         changed = False
         for (body, place, ink, _), (pose, x, y, velocity) in zip(plan, moves, strict=True):
-            body.pose = _moved(pose, x, y)
+            # `bulkmove._moved`, its slots set through their descriptors (a third faster)
+            body.pose = moved = new_pose(Pose)
+            set_x(moved, x)
+            set_y(moved, y)
+            set_heading(moved, pose.heading)
             body.velocity = velocity
             start = (pose.x, pose.y)
             if start != (x, y):
                 changed = True
                 if ink is not None:
                     # `Page._line`'s row (window mode: one piece).
-                    started = tick - (latest.get(body.index) == start and frame_tick < tick)
-                    segments.append(
-                        (tick, started, body.index, *start, x, y, ink, body.pen_size)
-                    )
+                    append_tick(tick)
+                    append_start(tick - (latest.get(body.index) == start and frame_tick < tick))
+                    append_turtle(body.index)
+                    append_x0(pose.x)
+                    append_y0(pose.y)
+                    append_x1(x)
+                    append_y1(y)
+                    append_ink(ink)
+                    append_width(body.pen_size)
                 rows[place] = (body.index, x, y, *rows[place][3:])
         if changed:
-            # `Page.record`: the rows were the last noted (it ran at the end of the tick
-            # before), so only a move makes a new frame.
-            page._last_state = tuple(rows)
-            frames.extend([(tick, *row) for row in rows])
-            page._frame_tick = tick
-            for body, place, _, _ in plan:
-                latest[body.index] = rows[place][1:3]
-        if len(frames) + len(segments) > flush_rows:
+            _note_frame(page, tick, rows, plan)
+        if len(frames) + len(page._segments) + len(columns[0]) > flush_rows:
+            _hold(page, columns)
             page.flush()
     return ticks
+
+
+def _note_frame(page: Page, tick: int, rows: list[tuple], plan: list[tuple]) -> None:
+    """`Page.record` for a tick where a body moved: the rows were the last noted (it ran
+    at the end of the tick before), so they make a new frame."""
+    page._last_state = tuple(rows)
+    page._frames.extend([(tick, *row) for row in rows])
+    page._frame_tick = tick
+    latest = page._frame_positions
+    for body, place, _, _ in plan:
+        latest[body.index] = rows[place][1:3]
+
+
+def _finite(ax: object, ay: object) -> bool:
+    """Two ints or floats, finite."""
+    return (
+        (type(ax) is float or type(ax) is int)
+        and (type(ay) is float or type(ay) is int)
+        and isfinite(ax)  # type: ignore[arg-type]
+        and isfinite(ay)  # type: ignore[arg-type]
+    )
+
+
+def _rows_and_plan(page: Page, bodies: list[Turtle]) -> tuple[list[tuple], list[tuple]]:
+    """The frame rows of every turtle, as `Page.record` writes them (the bodies' change),
+    and each body with its place among them, its pen's colour (None when up), whether
+    the field pulls it."""
+    turtles = list(page.turtles.values())
+    rows = [
+        (t.index, t.pose.x, t.pose.y, t.pose.heading, t.size / NORMAL_SIZE, t.color, t.visible)
+        for t in turtles
+    ]
+    background = page.background
+    plan = [
+        (
+            body,
+            turtles.index(body),
+            None if body.pen == PEN_UP else background if body.pen == PEN_ERASE else body.color,
+            not body.fixed,
+        )
+        for body in bodies
+    ]
+    return rows, plan
+
+
+def _hold(page: Page, columns: tuple[list, ...]) -> None:
+    """Gives the page the segments the loop drew, as a block of columns."""
+    if columns[0]:
+        page.hold_segments(tuple(np.asarray(column) for column in columns))
+        for column in columns:
+            column.clear()
 
