@@ -114,9 +114,12 @@ class ScalarField:
 def scalar_field(runtime: Runtime, procedures: dict[str, Procedure]) -> ScalarField | None:
     """Writes the plan's procedures as Python, or gives None for a form it does not know."""
     kinds: dict[tuple[str, str], str] = {}
+    # Each `let`'s pairs, read once for all the writings (reading them was most of the
+    # writing's time: a tenth of E9's 5 000 ticks).
+    lets: dict[tuple[int, frozenset[str]], list[tuple[str, n.Token]]] = {}
     for _ in range(WRITINGS):
         try:
-            writer = _Writer(runtime, procedures, kinds)
+            writer = _Writer(runtime, procedures, kinds, lets=lets)
             for name, procedure in procedures.items():
                 writer.procedure(name, procedure)
         except (NotWrittenError, RecursionError):
@@ -127,7 +130,7 @@ def scalar_field(runtime: Runtime, procedures: dict[str, Procedure]) -> ScalarFi
         kinds = found
     else:
         # No fixed point: written again knowing no local's kind (each still right).
-        writer = _Writer(runtime, procedures)
+        writer = _Writer(runtime, procedures, lets=lets)
         for name, procedure in procedures.items():
             writer.procedure(name, procedure)
     source = "\n".join(writer.lines) + "\n"
@@ -180,8 +183,11 @@ class _Writer:
         runtime: Runtime,
         procedures: dict[str, Procedure],
         kinds: dict[tuple[str, str], str] | None = None,
+        *,
+        lets: dict[tuple[int, frozenset[str]], list[tuple[str, n.Token]]] | None = None,
     ) -> None:
         self.runtime = runtime
+        self.read_lets = {} if lets is None else lets
         # The kind of each local that is not an input, by (procedure, name): what all its
         # assignments give (from the writing before this one); and what they gave now.
         self.kinds = kinds or {}
@@ -252,6 +258,12 @@ class _Writer:
         return found
 
     def let_pairs(self, tree: n.Call, names: frozenset[str]) -> list[tuple[str, n.Token]]:
+        key = (id(tree), names)  # the trees live as long as the writings
+        if key not in self.read_lets:
+            self.read_lets[key] = self._let_pairs(tree, names)
+        return self.read_lets[key]
+
+    def _let_pairs(self, tree: n.Call, names: frozenset[str]) -> list[tuple[str, n.Token]]:
         literal = tree.args[0]
         if not (isinstance(literal, n.Literal) and literal.list_source is not None):
             raise NotWrittenError("let of a list built at run time")
