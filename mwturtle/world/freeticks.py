@@ -85,11 +85,11 @@ def _plan(page: Page, count: int) -> tuple[ScalarField, list[Turtle], int] | Non
     if definition.inputs or definition.optional or definition.rest is not None:
         return None  # the general tick's error
     turtles = page.turtles.values()
-    if any(t.carrier is not None or t.placement is not IDENTITY or t.passengers for t in turtles):
-        return None
     bodies = [t for t in turtles if not t.fixed or t.velocity != ZERO]
     scalar = dynamics.vector_field.scalar_for(runtime, bodies) if bodies else None
-    if scalar is None:
+    if scalar is None or any(
+        t.carrier is not None or t.placement is not IDENTITY or t.passengers for t in turtles
+    ):
         return None
     due = runtime.keyboard.events.first_tick(page.name)
     ticks = count if due is None else min(count, due - page.tick - 1)
