@@ -78,7 +78,7 @@ def test_e9_records_the_same_bytes(extra: str, monkeypatch: pytest.MonkeyPatch,
                                    loop_ticks: list[int]) -> None:
     ran, error = compare(E9 + "\n" + extra, [1, 299, 200], monkeypatch, loop_ticks)
     assert error is None
-    assert ran >= 499  # all but the clock's first tick... or all of them
+    assert ran == 500  # every tick, the first too
 
 
 def test_other_pages_keep_the_general_tick(monkeypatch: pytest.MonkeyPatch,
@@ -126,3 +126,14 @@ newturtle "a setpos [1 0] pd
     ran, error = compare(source, [200], monkeypatch, loop_ticks)
     assert error is not None and "reach" in error
     assert ran > 10
+
+
+def test_writing_out_midway_keeps_the_bytes(monkeypatch: pytest.MonkeyPatch,
+                                           loop_ticks: list[int]) -> None:
+    # The loop's segments go out as a block of columns when the page writes out its rows
+    # (every 97 rows here): read midway and at the end, as a live view reads it.
+    monkeypatch.setattr(page, "FLUSH_ROWS", 97)
+    ran, error = compare(E9, [1, 299], monkeypatch, loop_ticks)
+    assert error is None and ran == 300
+    ran, error = compare(E9 + '\nask "sun [pu]', [150, 150], monkeypatch, loop_ticks)
+    assert error is None
