@@ -26,6 +26,7 @@ import { Player } from "./player.js";
 import { pannedViewport, zoomedViewport } from "./layout.js";
 import { REQUEST_RETRY_MS, Ticker, advancePlayhead, browserEnvironment, liveTicks, playSpeed, wantsLiveChunk } from "./schedule.js";
 import { viewInput } from "./input.js";
+import { watchLive } from "./livelog.js";
 import { Chrome } from "./chrome.js";
 import { exportButtons, takeExport } from "./exports.js";
 
@@ -97,6 +98,7 @@ export class PageView {
     this.root.append(this.texts.banner, this.chrome.stage, this.chrome.legend, this.plots.root, controls, specified, this.status, this.printed);
     el.appendChild(this.root);
     this.root.__mwturtle = this; // an inspection hook for tests and benchmarks
+    this.liveLog = watchLive(this); // what it said to the kernel and heard (livelog.js)
 
     this._syncSpeed();
     this._syncPages();

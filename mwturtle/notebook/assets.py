@@ -36,6 +36,7 @@ MODULES = (
     "toolbar.js",
     "controls.js",
     "input.js",
+    "livelog.js",
     "texts.js",
     "theme.js",
     "keys.js",

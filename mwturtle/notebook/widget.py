@@ -38,7 +38,7 @@ from .assets import js_bundle
 from .controls import page_controls
 from .frontends import options, tick_to_show
 from .lifecycle import on_screen
-from .live import ending, take_input
+from .live import LiveLog, ending, take_input
 from .messages import (
     ButtonPress,
     ExportRequest,
@@ -193,6 +193,7 @@ class PageWidget(anywidget.AnyWidget):
         self._views = 0
         self._keep(shown)
         self.sent_messages = 0  # chunks sent, for the tests
+        self.live_log = LiveLog()  # the browser's messages and the answers (notebook/live.py)
         self.on_msg(self._on_message)
         self.observe(self._page_switched, "page")
 
@@ -379,9 +380,10 @@ class PageWidget(anywidget.AnyWidget):
         about = content.get("type") if isinstance(content, dict) else None
         page = self.page
         try:
-            message: Message = parse(content, self.page)
-            page = getattr(message, "page", page)
-            self.handlers()[content["type"]](message)  # parse checked the type
+            with self.live_log.taking(content):
+                message: Message = parse(content, self.page)
+                page = getattr(message, "page", page)
+                self.handlers()[content["type"]](message)  # parse checked the type
         except MessageError as error:
             self.send(error_message(str(error), page, about))
         except Exception as error:  # the view waits for an answer: a failure is one too
@@ -423,6 +425,7 @@ class PageWidget(anywidget.AnyWidget):
             content["output"] = output
         self.send(content, buffers)
         self.sent_messages += 1
+        self.live_log.sent("chunk", tick_from=from_tick, last_tick=page.recording.last_tick)
 
     def _export(self, request: ExportRequest) -> None:
         """A download button: answer with the file of what the view shows."""

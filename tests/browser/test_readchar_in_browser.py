@@ -11,6 +11,7 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
+from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
 from tests.browser.conftest import Lab
 from tests.browser.test_notebook_in_browser import (
@@ -45,6 +46,41 @@ PATH = (
     "print(json.dumps([[round(float(f.x[0]), 3), round(float(f.y[0]), 3)] for f in frames]))"
 )
 INTERFACE = ".mwturtle-page .mwturtle-controls-interface"
+# The kernel's side of the live log (notebook/live.py): what the widget took and sent.
+KERNEL_LOG = (
+    "import json; from mwturtle.notebook.lifecycle import on_screen; "
+    "print(json.dumps([list(w.live_log.entries)[-40:] for _cell, w in on_screen._shown.values()]))"
+)
+LOG_SECONDS = 30  # how long the diagnosis waits for the kernel's log (a busy kernel: none)
+
+
+def stalled(page: Any, what: str) -> str:
+    """Why a wait for the playhead failed: the view's state, the last messages it sent and
+    took (js/livelog.js), and the kernel's log of the same (if it answers)."""
+    state = page.evaluate(f"() => {view()}.liveLog.state()")
+    browser = page.evaluate(f"() => {view()}.liveLog.since().slice(-40)")
+    kernel = page.evaluate(
+        """async ([code, seconds]) => {
+             const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+             let text = '';
+             const future = kernel.requestExecute({code, silent: false, store_history: false});
+             future.onIOPub = (m) => { if (m.header.msg_type === 'stream') text += m.content.text; };
+             const late = new Promise((done) => setTimeout(() => done('no answer'), seconds * 1000));
+             return await Promise.race([future.done.then(() => text), late]); }""",
+        [KERNEL_LOG, LOG_SECONDS],
+    )
+    return (
+        f"the playhead stalled waiting for {what}\nview: {json.dumps(state)}\n"
+        f"view's log: {json.dumps(browser)}\nkernel's log: {kernel}"
+    )
+
+
+def wait_for_tick(page: Any, condition: str, what: str) -> None:
+    """Wait for the view's `condition` (JS on `v`, the view); on a stall, say in what state."""
+    try:
+        page.wait_for_function(f"() => {{ const v = {view()}; return {condition}; }}", timeout=WAIT_MS)
+    except PlaywrightTimeout:
+        pytest.fail(stalled(page, what))
 
 
 def path(page: Any) -> list[list[float]]:
@@ -76,16 +112,14 @@ def test_a_process_waits_for_the_keys_pressed_on_the_canvas(reading: Any) -> Non
     figure = page.locator(".mwturtle-page").first
     figure.locator("button[data-action=play]").click()
     figure.locator("canvas.mwturtle-canvas").click(position={"x": 600, "y": 460})  # the focus
-    page.wait_for_function(f"() => {view()}.tick >= 60", timeout=WAIT_MS)
+    wait_for_tick(page, "v.tick >= 60", "tick 60, before any key")
     assert page.evaluate(f"() => {view()}.store().listens") is True, "readchar ran: it listens"
     assert got(page) == [], "no key yet: the process waits, the page plays on"
     assert "live" in figure.locator(".mwturtle-status").inner_text()
     for key, after in (("ArrowLeft", 90), ("ArrowRight", 120), ("ArrowUp", 150)):
         page.keyboard.press(key)
-        page.wait_for_function(f"() => {view()}.tick >= {after}", timeout=WAIT_MS)
-    page.wait_for_function(
-        f"() => {view()}.store().live === false || {view()}.tick >= 200", timeout=WAIT_MS
-    )
+        wait_for_tick(page, f"v.tick >= {after}", f"tick {after}, after {key}")
+    wait_for_tick(page, "v.store().live === false || v.tick >= 200", "tick 200, after the keys")
     read = got(page)
     assert [key for _tick, key in read] == [chr(28), chr(29), chr(30)]  # the arrows' characters
     ticks = [tick for tick, _key in read]

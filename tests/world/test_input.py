@@ -87,6 +87,23 @@ def test_a_waiting_readchar_holds_its_process_only_the_others_go_on() -> None:
     assert project.page.turtles["t"].pose.y == pytest.approx(10)
 
 
+def test_a_forever_reading_keys_takes_each_at_its_tick_and_again_after_a_slider_move() -> None:
+    project = Project()
+    project.run('newslider "gap [0 20 10]\nnewturtle "t pd\nt, forever [setc readchar fd gap]', ticks=5)
+    assert project.page.recording.segment_count == 0, "no key: the forever waits in readchar"
+    for key, ticks in (("1", 3), ("5", 4), ("9", 2)):
+        project.send_input("key", key=key)
+        project.run("", ticks=ticks)
+    drawn = project.page.recording.segments()
+    assert drawn.tick.tolist() == [6, 9, 13] and drawn.color.tolist() == [1, 5, 9]
+    assert drawn.y1.tolist() == [10, 20, 30]
+    project.move_slider("gap", 4)  # recomputed from tick 0: the same keys at the same ticks
+    assert project.replay_errors == [] and project.page.tick == 14
+    again = project.page.recording.segments()
+    assert again.tick.tolist() == [6, 9, 13] and again.color.tolist() == [1, 5, 9]
+    assert again.y1.tolist() == [4, 8, 12], "each step the slider's new gap"
+
+
 def test_readchar_in_a_cell_runs_the_clock_for_a_key_already_sent_else_is_an_error() -> None:
     project = Project()
     project.run("forever [fd 1]", ticks=3)
