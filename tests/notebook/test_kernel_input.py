@@ -117,3 +117,12 @@ def test_a_process_the_widget_runs_after_its_cell_cannot_read(kernel: Any) -> No
     text, prompts = run_cell(kernel, advance, ["never asked"])
     assert prompts == []
     assert "t (tick 1): line 2, column 16: readword can't read here" in text
+
+
+def test_readchar_in_a_cell_on_a_playing_page_waits_for_the_input_box(kernel: Any) -> None:
+    # A live run that listens: no key was pressed on it, so the cell's readchar asks the box
+    # (the canvas's keys cannot reach a running cell) instead of the error of a page alone.
+    run_cell(kernel, '%%logo --quiet --reset\nnewturtle "t\nt, forever [fd 1 if key? [rt 90]]', [])
+    text, prompts = run_cell(kernel, "%%logo --quiet\nprint readchar print readchar", ["xy"])
+    assert prompts == [""], "asked once: the second character is the rest of the line"
+    assert text == "x\ny\n"
