@@ -6,6 +6,7 @@ move on E9 (1 500 ticks) is timed (printed, not asserted: bench/README.md)."""
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Iterator
 from typing import Any
@@ -165,6 +166,13 @@ def test_a_button_click_runs_its_list_in_the_kernel(projectile: Any) -> None:
     assert page_errors(page) == []
 
 
+SLIDER_TIMES = (
+    "from mwturtle.notebook.lifecycle import on_screen; "
+    "print([(e['wall'], e['cpu']) for _c, w in on_screen._shown.values() "
+    "for e in w.live_log.entries if e.get('type') == 'slider'])"
+)
+
+
 def test_a_slider_move_on_e9_is_timed(browser: Any, lab: Lab) -> None:
     page = open_and_run(browser, lab, "e9_slider.ipynb", ["%load_ext mwturtle", E9])
     page.wait_for_function(f"() => {view()} && {view()}.player.lastDrawn", timeout=WAIT_MS)
@@ -183,6 +191,13 @@ def test_a_slider_move_on_e9_is_timed(browser: Any, lab: Lab) -> None:
         times.append(time.perf_counter() - started)
         assert page.evaluate(f"() => {view()}.store().recording.lastTick") == 1500
     shown = ", ".join(f"{elapsed * 1000:.0f}" for elapsed in times)
-    print(f"\nE9 (1 500 ticks): a slider move recomputed and redrawn in {shown} ms")
+    # The kernel's part of each move: its wall and CPU seconds handling the slider message
+    # (the widget's live log, notebook/live.py).
+    handled = kernel_says(page, PROJECT + SLIDER_TIMES)
+    print(
+        f"\nE9 (1 500 ticks): a slider move recomputed and redrawn in {shown} ms; "
+        f"the kernel's handling (wall s, CPU s): {handled.strip()}; "
+        f"load average {os.getloadavg()[0]:.1f}"
+    )
     assert page_errors(page) == []
     page.close()
