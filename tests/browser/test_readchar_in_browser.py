@@ -64,8 +64,10 @@ def stalled(page: Any, what: str) -> str:
              const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
              let text = '';
              const future = kernel.requestExecute({code, silent: false, store_history: false});
-             future.onIOPub = (m) => { if (m.header.msg_type === 'stream') text += m.content.text; };
-             const late = new Promise((done) => setTimeout(() => done('no answer'), seconds * 1000));
+             future.onIOPub = (m) => {
+               if (m.header.msg_type === 'stream') text += m.content.text;
+             };
+             const late = new Promise((done) => setTimeout(() => done('none'), seconds * 1000));
              return await Promise.race([future.done.then(() => text), late]); }""",
         [KERNEL_LOG, LOG_SECONDS],
     )
@@ -78,7 +80,9 @@ def stalled(page: Any, what: str) -> str:
 def wait_for_tick(page: Any, condition: str, what: str) -> None:
     """Wait for the view's `condition` (JS on `v`, the view); on a stall, say in what state."""
     try:
-        page.wait_for_function(f"() => {{ const v = {view()}; return {condition}; }}", timeout=WAIT_MS)
+        page.wait_for_function(
+            f"() => {{ const v = {view()}; return {condition}; }}", timeout=WAIT_MS
+        )
     except PlaywrightTimeout:
         pytest.fail(stalled(page, what))
 

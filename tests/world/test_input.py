@@ -89,7 +89,8 @@ def test_a_waiting_readchar_holds_its_process_only_the_others_go_on() -> None:
 
 def test_a_forever_reading_keys_takes_each_at_its_tick_and_again_after_a_slider_move() -> None:
     project = Project()
-    project.run('newslider "gap [0 20 10]\nnewturtle "t pd\nt, forever [setc readchar fd gap]', ticks=5)
+    source = 'newslider "gap [0 20 10]\nnewturtle "t pd\nt, forever [setc readchar fd gap]'
+    project.run(source, ticks=5)
     assert project.page.recording.segment_count == 0, "no key: the forever waits in readchar"
     for key, ticks in (("1", 3), ("5", 4), ("9", 2)):
         project.send_input("key", key=key)
