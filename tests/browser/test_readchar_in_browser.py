@@ -7,6 +7,7 @@ same path."""
 from __future__ import annotations
 
 import json
+import time
 from collections.abc import Iterator
 from typing import Any
 
@@ -87,6 +88,18 @@ def wait_for_tick(page: Any, condition: str, what: str) -> None:
         pytest.fail(stalled(page, what))
 
 
+def read_keys(page: Any, count: int, key: str) -> list[list[Any]]:
+    """What the process has read once it has read `count` keys (the kernel asked again
+    while the page plays; a bound of WAIT_MS, then the stall's state)."""
+    deadline = time.monotonic() + WAIT_MS / 1000
+    while time.monotonic() < deadline:
+        read = got(page)
+        if len(read) >= count:
+            return read
+        time.sleep(0.2)
+    pytest.fail(stalled(page, f"the process to read {key} (key {count})"))
+
+
 def path(page: Any) -> list[list[float]]:
     """The reader's page position at every tick the kernel's recording holds."""
     return json.loads(kernel_says(page, PATH))
@@ -120,10 +133,12 @@ def test_a_process_waits_for_the_keys_pressed_on_the_canvas(reading: Any) -> Non
     assert page.evaluate(f"() => {view()}.store().listens") is True, "readchar ran: it listens"
     assert got(page) == [], "no key yet: the process waits, the page plays on"
     assert "live" in figure.locator(".mwturtle-status").inner_text()
-    for key, after in (("ArrowLeft", 90), ("ArrowRight", 120), ("ArrowUp", 150)):
+    # Each key once the one before was read: at load the playhead Playwright sees lags the
+    # kernel by many ticks, and two keys that reach the kernel in one tick are read in it.
+    for count, key in enumerate(("ArrowLeft", "ArrowRight", "ArrowUp"), start=1):
         page.keyboard.press(key)
-        wait_for_tick(page, f"v.tick >= {after}", f"tick {after}, after {key}")
-    wait_for_tick(page, "v.store().live === false || v.tick >= 200", "tick 200, after the keys")
+        tick = read_keys(page, count, key)[-1][0]
+        wait_for_tick(page, f"v.tick >= {tick + 10}", f"tick {tick + 10}, after {key}")
     read = got(page)
     assert [key for _tick, key in read] == [chr(28), chr(29), chr(30)]  # the arrows' characters
     ticks = [tick for tick, _key in read]
