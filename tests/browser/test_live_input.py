@@ -6,6 +6,7 @@ their ticks (the same path), and Play at the end of a run with only a field goes
 from __future__ import annotations
 
 import json
+import time
 from collections.abc import Iterator
 from typing import Any
 
@@ -20,6 +21,7 @@ from tests.browser.test_notebook_in_browser import (
     page_errors,
     view,
 )
+from tests.browser.test_readchar_in_browser import stalled, wait_for_tick
 
 STEER = """%%logo --ticks 1
 to steer :key
@@ -50,7 +52,18 @@ def path(page: Any) -> list[list[float]]:
 
 
 def wait_tick(page: Any, at_least: int) -> None:
-    page.wait_for_function(f"() => {view()}.tick >= {at_least}", timeout=WAIT_MS)
+    wait_for_tick(page, f"v.tick >= {at_least}", f"tick {at_least}")
+
+
+def wait_heading(page: Any, heading: float) -> None:
+    """Wait until the kernel's car heads `heading` (a key was read), as the page plays."""
+    deadline = time.monotonic() + WAIT_MS / 1000
+    code = PROJECT + "print(project.page.turtles['car'].pose.heading)"
+    while time.monotonic() < deadline:
+        if float(kernel_says(page, code)) == heading:
+            return
+        time.sleep(0.2)
+    pytest.fail(stalled(page, f"the car to head {heading}"))
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +88,11 @@ def test_arrow_keys_steer_a_turtle_and_a_click_runs_a_turtle_s_instruction(live_
     pressed_at = page.evaluate(f"() => Math.floor({view()}.tick)")  # the tick on screen
     page.keyboard.press("ArrowLeft")
     wait_tick(page, 80)
+    # The second once the first was read: at load the playhead Playwright sees lags the
+    # kernel, and two keys reaching it in one tick are read in one tick.
+    wait_heading(page, 270)
     page.keyboard.press("ArrowLeft")
+    wait_heading(page, 180)
     wait_tick(page, 130)
     # The knob at page (150, 100): on the 640x480 canvas at scale 1, pixel (470, 140).
     canvas.click(position={"x": 470, "y": 140})

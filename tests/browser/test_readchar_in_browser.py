@@ -2,7 +2,9 @@
 the process sleeps while the page plays (nothing read, the process alive), each key pressed
 on the canvas is read at the tick it reaches the kernel and steers the turtle (its recorded
 path turns there), and a slider's recomputation reads the same keys at the same ticks: the
-same path."""
+same path. A wait for the playhead that fails says what the view and the kernel last did
+(js/livelog.js, notebook/live.py): a stall tells whether a request went unanswered, an
+answer was not taken, or the view stopped playing."""
 
 from __future__ import annotations
 
@@ -118,12 +120,6 @@ def reading(browser: Any, lab: Lab) -> Iterator[Any]:
     page.close()
 
 
-@pytest.mark.xfail(
-    reason="open (issue 13): in JupyterLab the playhead at times stops short of the next 30 "
-    "ticks for 90 s (seen in 3 of 8 runs at load 11 to 14, once before any key); the other "
-    "runs read the three keys and play on, at 3 to 60 ticks/s",
-    strict=False,
-)
 def test_a_process_waits_for_the_keys_pressed_on_the_canvas(reading: Any) -> None:
     page = reading
     figure = page.locator(".mwturtle-page").first
