@@ -75,8 +75,8 @@ class LiveLog:
             entry["raised"] = f"{type(error).__name__}: {error}"
             raise
         finally:
-            entry["wall"] = round(time.perf_counter() - wall, 3)
-            entry["cpu"] = round(time.process_time() - cpu, 3)
+            entry["wall"] = round(time.perf_counter() - wall, 6)
+            entry["cpu"] = round(time.process_time() - cpu, 6)
 
     def sent(self, kind: str, **fields: Any) -> None:
         """Log a message sent to the browser."""

@@ -94,6 +94,26 @@ def test_input_for_a_page_that_is_gone_or_a_stale_figure_is_an_error_answer(sent
     assert reply["type"] == "error" and "reset or recomputed" in reply["message"]
 
 
+def test_the_widget_logs_what_it_took_and_sent_with_the_time_each_took(sent) -> None:
+    project = Project()
+    project.run(STEER, ticks=2)
+    widget = PageWidget(project)
+    tell(widget, sent, key("a"))
+    advance(widget, sent, 2, 6)
+    tell(widget, sent, {**key("b"), "page": "nowhere"})
+    taken, request, chunk, refused = list(widget.live_log.entries)
+    assert taken["type"] == "input" and taken["events"] == 1 and "raised" not in taken
+    assert {key: request[key] for key in ("type", "from_tick", "advance")} == {
+        "type": "request",
+        "from_tick": 2,
+        "advance": 6,
+    }
+    assert request["wall"] > 0 and request["cpu"] > 0, "six ticks ran: they took some time"
+    assert chunk == {"at": chunk["at"], "sent": "chunk", "tick_from": 2, "last_tick": 8}
+    assert refused["raised"] == "MessageError: there is no page named nowhere"
+    assert request["at"] <= chunk["at"] <= refused["at"]
+
+
 def test_a_run_with_only_a_field_goes_on_when_played_past_its_end(sent) -> None:
     project = Project()
     project.run(FALLING, ticks=30)
