@@ -12,6 +12,7 @@ from mwturtle import LogoError, Project
 from mwturtle.runtime.events import EventQueue, InputEvent
 from mwturtle.world.input import turtle_at
 from mwturtle.world.running import goes_on, listens
+from tests.runtime.test_interrupts import interrupt_after
 
 LEFT, RIGHT = chr(28), chr(29)  # the arrows, as readchar gives them
 STEER = """to steer :key
@@ -103,6 +104,16 @@ def test_a_forever_reading_keys_takes_each_at_its_tick_and_again_after_a_slider_
     again = project.page.recording.segments()
     assert again.tick.tolist() == [6, 9, 13] and again.color.tolist() == [1, 5, 9]
     assert again.y1.tolist() == [4, 8, 12], "each step the slider's new gap"
+
+
+def test_an_interrupt_stops_a_run_whose_process_waits_for_a_key() -> None:
+    project = Project()
+    project.run('make "got 0 newturtle "t launch [make "got readchar]')
+    with interrupt_after(0.5), pytest.raises(LogoError) as caught:
+        project.run("", ticks=10**9)  # the process sleeps in readchar, tick after tick
+    assert caught.value.kind == "stopped"
+    assert project.page.tick > 0 and not project.page.scheduler.alive
+    assert project.run("print :got") == "0\n", "the project lives, nothing was read"
 
 
 def test_readchar_in_a_cell_runs_the_clock_for_a_key_already_sent_else_is_an_error() -> None:
