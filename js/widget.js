@@ -299,8 +299,7 @@ export class PageView {
   /** A control sent a message (a slider moved: recompute the run): wait for the answer. */
   sendFromControl(message) {
     const store = this.store();
-    store.pending = true;
-    store.problem = null;
+    Object.assign(store, { pending: true, pendingSince: this.now(), problem: null }); // a wait from now: not a lost request
     this._tell(message);
     this.requestDraw();
   }

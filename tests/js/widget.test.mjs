@@ -353,3 +353,18 @@ test("a figure asked to fit opens scaled to what is drawn, once", () => {
   other.frame();
   assert.equal(plain.player.userViewport, null);
 });
+
+test("a control's recomputation is a wait from when it was sent, not a lost request", () => {
+  const { window, model, view } = mount();
+  model.emit("msg:custom", ...chunkReply(0, 0, true, walkChunk(10)));
+  view.act("play");
+  window.frame(16); // at the end of what it has: one request
+  model.emit("msg:custom", ...chunkReply(0, 10, true, walkChunk(70, { tickFrom: 10 })));
+  window.time = 60_000; // long after that request was answered
+  view.sendFromControl({ type: "slider", name: "g", value: 2 });
+  const asked = requests(model).length;
+  for (let index = 0; index < 120; index += 1) window.frame(16); // plays to the end, and waits
+  assert.equal(view.tick, 70);
+  assert.equal(requests(model).length, asked, "no request while the recomputation is awaited");
+  assert.equal(view.store().pendingSince, 60_000);
+});
