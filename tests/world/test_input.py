@@ -12,6 +12,7 @@ from mwturtle import LogoError, Project
 from mwturtle.runtime.events import EventQueue, InputEvent
 from mwturtle.world.input import turtle_at
 from mwturtle.world.running import goes_on, listens
+from tests.runtime.test_interrupts import interrupt_after
 
 LEFT, RIGHT = chr(28), chr(29)  # the arrows, as readchar gives them
 STEER = """to steer :key
@@ -85,6 +86,34 @@ def test_a_waiting_readchar_holds_its_process_only_the_others_go_on() -> None:
     # The key acted at tick 11, before that tick's fd (the launch came first): 4 steps east.
     assert project.page.turtles["t"].pose.x == pytest.approx(4)
     assert project.page.turtles["t"].pose.y == pytest.approx(10)
+
+
+def test_a_forever_reading_keys_takes_each_at_its_tick_and_again_after_a_slider_move() -> None:
+    project = Project()
+    source = 'newslider "gap [0 20 10]\nnewturtle "t pd\nt, forever [setc readchar fd gap]'
+    project.run(source, ticks=5)
+    assert project.page.recording.segment_count == 0, "no key: the forever waits in readchar"
+    for key, ticks in (("1", 3), ("5", 4), ("9", 2)):
+        project.send_input("key", key=key)
+        project.run("", ticks=ticks)
+    drawn = project.page.recording.segments()
+    assert drawn.tick.tolist() == [6, 9, 13] and drawn.color.tolist() == [1, 5, 9]
+    assert drawn.y1.tolist() == [10, 20, 30]
+    project.move_slider("gap", 4)  # recomputed from tick 0: the same keys at the same ticks
+    assert project.replay_errors == [] and project.page.tick == 14
+    again = project.page.recording.segments()
+    assert again.tick.tolist() == [6, 9, 13] and again.color.tolist() == [1, 5, 9]
+    assert again.y1.tolist() == [4, 8, 12], "each step the slider's new gap"
+
+
+def test_an_interrupt_stops_a_run_whose_process_waits_for_a_key() -> None:
+    project = Project()
+    project.run('make "got 0 newturtle "t launch [make "got readchar]')
+    with interrupt_after(0.5), pytest.raises(LogoError) as caught:
+        project.run("", ticks=10**9)  # the process sleeps in readchar, tick after tick
+    assert caught.value.kind == "stopped"
+    assert project.page.tick > 0 and not project.page.scheduler.alive
+    assert project.run("print :got") == "0\n", "the project lives, nothing was read"
 
 
 def test_readchar_in_a_cell_runs_the_clock_for_a_key_already_sent_else_is_an_error() -> None:
