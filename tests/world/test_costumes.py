@@ -3,11 +3,17 @@ forward or back (each step of a glide); a list of [x y] lists stays a polygon.""
 
 from __future__ import annotations
 
+import io
+import re
+
 import numpy as np
 import pytest
+from PIL import Image
 
 from mwturtle import LogoError, Project
 from mwturtle.recording.marks import shapes_at
+from mwturtle.views.png import render_png
+from mwturtle.views.svg import render_svg
 
 
 @pytest.fixture
@@ -70,3 +76,26 @@ def test_a_list_that_is_neither_costumes_nor_points_is_a_logo_error(
     with pytest.raises(LogoError, match=r"setsh doesn't like \["):
         project.run(f"setsh {given}")
     assert project.run("fd 10 show shape") == "turtle\n"  # nothing changed
+
+
+def inked_pixels(png: bytes) -> int:
+    return int((np.array(Image.open(io.BytesIO(png)).convert("L")) < 250).sum())
+
+
+def test_the_views_draw_each_costume_of_a_glide_at_its_tick(project: Project) -> None:
+    # Each costume change is a `looks` row: the PNG and the SVG of a tick show the costume
+    # worn then, as a turtle standing still in it would be drawn.
+    project.run("pu setsh [dot box] glide 50 10")  # five steps, ticks 0-4: box, dot, ...
+    recording = project.page.recording
+    still = {}
+    for name in ("dot", "box"):
+        alone = Project()
+        alone.run(f'newturtle "t1 pu setsh "{name}')
+        still[name] = inked_pixels(render_png(alone.page.recording))
+    assert still["box"] > 5 * still["dot"]
+    ticks = range(recording.last_tick + 1)
+    drawn = [inked_pixels(render_png(recording, tick)) for tick in ticks]
+    assert drawn == [still[name] for name in ("box", "dot", "box", "dot", "box", "box")]
+    corners = [len(re.findall(r'points="([^"]*)"', render_svg(recording, tick))[0].split()) // 2
+               for tick in ticks]  # fmt: skip
+    assert corners == [4, 32, 4, 32, 4, 4]  # a box, a dot (a 32-gon), ...

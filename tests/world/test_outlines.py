@@ -33,6 +33,9 @@ SETUP = 'newturtle "a newturtle "b ask [a b] [pu]\n'
         # Arrows (4 wide, 36 long, wings 14 wide) side by side: apart, then along one line.
         ('ask [a b] [setsh "arrow] b, setx 20', False),
         ('ask [a b] [setsh "arrow seth 90] b, setx 20', True),
+        # Crossed shafts, an X: no corner of either inside the other, only edges crossing.
+        ('ask [a b] [setsh "arrow] b, setpos [0 -10] seth 90', True),
+        ('ask [a b] [setsh "arrow] b, setpos [0 -10] seth 90 setx 19', False),
         # People keep upright whatever the heading: turned, they still do not meet.
         ('ask [a b] [setsh "person] b, setx 20', False),
         ('ask [a b] [setsh "person seth 90] b, setx 20', False),

@@ -4,6 +4,7 @@ the first sense, then painted mark by mark)."""
 from __future__ import annotations
 
 import io
+from itertools import groupby
 
 import numpy as np
 import pytest
@@ -358,6 +359,41 @@ def test_over_and_fill_see_a_label(project: Project) -> None:
         "setpos [-10 -10] print colorunder setpos [-40 40] print colorunder"
     )
     assert printed.splitlines() == ["true", "false", "105", "55"]  # the fill went round it
+
+
+def test_a_turtle_walking_across_a_label_senses_each_stroke_and_the_page_between(
+    project: Project,
+) -> None:
+    # "HI" 40 high: along a row above the H's bar, its two stems and the I's one.
+    walked = project.run(
+        'ht pu setc "red setlabelheight 40 label "HI setpos [-2 25] seth 90 '
+        "repeat 60 [type colorunder type \"| | fd 1]"
+    ).split()
+    runs = [(color, len(list(group))) for color, group in groupby(walked)]
+    assert [color for color, _ in runs] == ["9", "15", "9", "15", "9", "15", "9"]
+    assert all(3 <= width <= 6 for color, width in runs if color == "15")
+    # Where it sensed red the PNG shows red within a pixel, and the other way round (the
+    # PNG's letters are anti-aliased).
+    row = np.array(Image.open(io.BytesIO(render_png(project.page.recording))).convert("RGB"))
+    row = row[240 - 25].astype(int)
+    png_red = np.abs(row - rgb(15)).sum(axis=1) < np.abs(row - 255).sum(axis=1)
+    sensed = {320 - 2 + step for step, color in enumerate(walked) if color == "15"}
+    inked = {int(column) for column in np.flatnonzero(png_red[318:378]) + 318}
+    assert all({column - 1, column, column + 1} & inked for column in sensed)
+    assert all({column - 1, column, column + 1} & sensed for column in inked)
+
+
+def test_a_fill_inside_a_big_letter_o_stops_at_its_ring(project: Project) -> None:
+    # An "O" 200 high spans x 0..157 and y -3..148 from the turtle; its hole is about (78, 73).
+    printed = project.run(
+        'pu setc "red setlabelheight 200 label "O setpos [78 73] setc "green fill '
+        "print colorunder setpos [78 142] print colorunder setpos [78 160] print colorunder "
+        "setpos [-50 -50] print colorunder"
+    )
+    assert printed.splitlines() == ["55", "15", "9", "9"]  # the hole, the ring, outside
+    fills = project.page.recording.visible_records("fills", project.page.tick)
+    assert fills["x0"].min() > 20 and fills["x1"].max() < 137  # within the ring
+    assert fills["y1"].min() > 0 and fills["y0"].max() < 145
 
 
 def test_a_picture_built_late_holds_labels_and_the_order_of_a_stamp_and_a_fill() -> None:
