@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import NDArray
 from PIL import Image, ImageDraw
 
-from ..world.lettering import label_font
+from ..world.lettering import label_font, write_label
 from .pictures import LabelText
 
 
@@ -37,16 +37,15 @@ def draw_labels(
     for label in labels:
         if not label.text:
             continue
-        font = label_font(round(label.height))
         x, y = label.x - offset[0], label.y - offset[1]
         if abs(label.angle % 360.0) < 1e-9:
-            draw.text((x, y), label.text, fill=label.fill, font=font, anchor="ls")
+            write_label(draw, (x, y), label.text, label.height, label.fill)
             continue
         # Turned: drawn upright on a mask around its anchor, the mask turned, then pasted.
-        side = 2 * int(np.ceil(float(font.getlength(label.text)) + label.height)) + 2
+        length = float(label_font(round(label.height)).getlength(label.text))
+        side = 2 * int(np.ceil(length + label.height)) + 2
         mask = Image.new("L", (side, side), 0)
-        ImageDraw.Draw(mask).text((side / 2, side / 2), label.text, fill=255, font=font,
-                                  anchor="ls")
+        write_label(ImageDraw.Draw(mask), (side / 2, side / 2), label.text, label.height, 255)
         turned = mask.rotate(-label.angle, resample=Image.Resampling.BILINEAR,
                              center=(side / 2, side / 2))
         corner = (round(x - side / 2), round(y - side / 2))

@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 from PIL import Image, ImageDraw
 
-from .lettering import label_font
+from .lettering import write_label
 from .shapes import INK, Shape, part_offsets
 
 if TYPE_CHECKING:
@@ -131,9 +131,10 @@ class LabelMark:
     """A label: its text, the left end of its baseline on the page, its height (page units,
     the font's size in the picture's pixels) and colour, as the recording holds them.
 
-    The glyphs are the PNG's: the same font file at the same size through Pillow's FreeType
-    path, drawn without anti-aliasing (Pillow's text on an int32 image is one bit a pixel),
-    a pixel painted where the glyph covers it; the label lies along the page's horizontal."""
+    The glyphs are the PNG's, drawn by the same `lettering.write_label`: the same font file at
+    the same size through Pillow's FreeType path, without anti-aliasing (Pillow's text on an
+    int32 image is one bit a pixel), a pixel painted where the glyph covers it; the label
+    lies along the page's horizontal."""
 
     text: str
     x: float
@@ -146,8 +147,7 @@ class LabelMark:
             return
         x, y, height = (float(np.float32(value)) for value in (self.x, self.y, self.height))
         u, v = picture.to_image(x, y)
-        picture.draw.text((u, v), self.text, fill=picture.ink(self.color),
-                          font=label_font(round(height)), anchor="ls")
+        write_label(picture.draw, (u, v), self.text, height, picture.ink(self.color))
 
 
 def recorded_order(
