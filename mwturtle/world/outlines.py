@@ -2,12 +2,13 @@
 heading, and the two questions asked of it, whether a point is inside (a click,
 world/input.py) and whether two outlines overlap (`touching?`, world/sensing.py).
 
-A shape's parts are placed by `shapes.part_offsets`, the geometry the views draw turtles and
-stamps with, turned by the turtle's page heading when the shape rotates and kept upright
-(heading 0 on the page) when it does not: the outline is the picture the page shows. A
-point or outline touches an outline when they share a point: edges that meet or cross, one
-inside the other, or touching at a corner (outlines are closed sets, their edges included).
-A part is tested by itself: a point inside any part is inside the turtle.
+A shape's parts are placed by `shapes.shape_offsets` (all parts at once, the arithmetic of
+`shapes.part_offsets`, the geometry the views draw turtles and stamps with), turned by the
+turtle's page heading when the shape rotates and kept upright (heading 0 on the page) when
+it does not: the outline is the picture the page shows. A point or outline touches an
+outline when they share a point: edges that meet or cross, one inside the other, or
+touching at a corner (outlines are closed sets, their edges included). A part is tested by
+itself: a point inside any part is inside the turtle.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from .shapes import NORMAL_SIZE, Shape, part_offsets
+from .shapes import NORMAL_SIZE, Shape, shape_offsets
 
 if TYPE_CHECKING:
     from .page import Page
@@ -26,12 +27,17 @@ if TYPE_CHECKING:
 Polygon = NDArray[np.float64]  # (n, 2): page x, y of its corners in order
 
 
-def placed_outline(shape: Shape, x: float, y: float, heading: float, size: float) -> list[Polygon]:
-    """Give the polygons of `shape` worn at page point (x, y), page `heading` and `size` (40
-    normal): turned only when the shape rotates."""
+def placed_corners(shape: Shape, x: float, y: float, heading: float, size: float) -> Polygon:
+    """Give the corners of all the parts of `shape` worn at page point (x, y), page `heading`
+    and `size` (40 normal), in one array (the parts ending at `shape.part_ends`): turned
+    only when the shape rotates."""
     scale = max(size, 0.0) / NORMAL_SIZE
-    turn = heading if shape.rotates else 0.0
-    return [part_offsets(part, scale, turn) + np.array([x, y]) for part in shape.parts]
+    return shape_offsets(shape, scale, heading if shape.rotates else 0.0) + np.array([x, y])
+
+
+def placed_outline(shape: Shape, x: float, y: float, heading: float, size: float) -> list[Polygon]:
+    """Give the polygons of `shape` worn at page point (x, y), page `heading` and `size`."""
+    return np.split(placed_corners(shape, x, y, heading, size), shape.part_ends)
 
 
 def turtle_outline(page: Page, turtle: Turtle) -> list[Polygon]:

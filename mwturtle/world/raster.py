@@ -39,6 +39,7 @@ MIN_LINE_PIXELS = 1.0
 # Marks noted and not yet painted, at most: past this they are painted at once.
 MOST_PENDING = 10_000
 UNPAINTED = 0  # the ink of a pixel nothing was painted on: the background
+NO_INK = -1  # no pixel holds it: what is not under an outline
 # A clean's, a stamp's and a label's `kind` in the recorded `marks` table (recording/tables.py).
 CLEAN_KIND, STAMP_KIND, LABEL_KIND = 0, 1, 2
 
@@ -256,21 +257,32 @@ class Picture:
         """Paint the pixels of columns [left, right) and rows [top, bottom) with one ink."""
         self._image.paste(ink, (left, top, right, bottom))
 
-    def disc(self, x: float, y: float, radius: float) -> NDArray[np.int32]:
-        """Give the inks of the pixels whose centres lie within `radius` of a page point
-        (its own pixel always); none off the page."""
+    def under(self, corners: NDArray[np.float64], ends: Sequence[int], x: float, y: float
+              ) -> list[int]:  # fmt: skip
+        """Give the inks of the pixels polygons cover (`corners` their corners' page x, y, one
+        polygon ending at each of `ends`, the last at the end), filled as a stamp's parts are
+        painted (Pillow's polygon fill: a shape senses the pixels its stamp would paint), and
+        of the pixel of page point (x, y), which a turtle of size 0 still stands on; none
+        off the page."""
         self.settle()
-        u, v = self.to_image(x, y)
-        reach = max(radius, 0.0)
-        left, right = max(math.floor(u - reach), 0), min(math.floor(u + reach) + 1, self.width)
-        top, bottom = max(math.floor(v - reach), 0), min(math.floor(v + reach) + 1, self.height)
-        if left >= right or top >= bottom:
-            return np.empty(0, np.int32)
-        block = np.array(self._image.crop((left, top, right, bottom)), dtype=np.int32)
-        columns = np.arange(left, right) + 0.5 - u
-        rows = np.arange(top, bottom)[:, None] + 0.5 - v
-        inside = columns**2 + rows**2 <= reach**2
+        us, vs = corners[:, 0] + self.width / 2, self.height / 2 - corners[:, 1]
+        left, top = max(math.floor(us.min()), 0), max(math.floor(vs.min()), 0)
+        right = min(math.floor(us.max()) + 1, self.width)
+        bottom = min(math.floor(vs.max()) + 1, self.height)
         own = self.pixel_of(x, y)
-        if own is not None:
-            inside[own[1] - top, own[0] - left] = True
-        return block[inside]
+        inks = set() if own is None else {cast(int, self._pixels[own])}
+        if left >= right or top >= bottom:
+            return list(inks)
+        # The block under the polygons' box, pasted through their mask onto a sheet of an
+        # ink no pixel holds: the sheet's colours are the inks under them (all in Pillow).
+        size = (right - left, bottom - top)
+        mask = Image.new("L", size, 0)
+        draw = ImageDraw.Draw(mask)
+        flat = np.stack([us - left, vs - top], axis=1).ravel().tolist()
+        for start, end in zip((0, *ends), (*ends, len(corners)), strict=True):
+            draw.polygon(flat[2 * start : 2 * end], fill=255)
+        sheet = Image.new("I", size, NO_INK)
+        sheet.paste(self._image.crop((left, top, right, bottom)), (0, 0), mask)
+        counted = sheet.getcolors(size[0] * size[1]) or []
+        inks.update(cast(int, ink) for _, ink in counted if ink != NO_INK)
+        return list(inks)

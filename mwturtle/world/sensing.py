@@ -11,9 +11,9 @@ stands on the page, whatever plane carries it.
   made before the turtle asks counts (the same tick's trails too, its own with them: a turtle
   whose pen is down stands on its own colour); turtles themselves are not in the picture,
   their stamps are.
-* `over?` asks whether any pixel of a disc about the turtle's position (`reach`, half the
-  height of the triangle at its size) holds the colour; `touching?` whether the outlines two
-  turtles wear overlap (world/outlines.py).
+* `over?` asks whether any pixel under the outline the turtle wears (world/outlines.py: its
+  shape at its size, heading and rotation rule), filled as its stamp would be painted, or its
+  own pixel, holds the colour; `touching?` whether the outlines two turtles wear overlap.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .floodfill import region_boxes
-from .outlines import overlap, turtle_outline
+from .outlines import overlap, placed_corners, turtle_outline
 from .raster import (
     CLEAN_KIND,
     LABEL_KIND,
@@ -39,7 +39,7 @@ from .raster import (
     recorded_order,
 )
 from .shapes import NORMAL_SIZE
-from .turtle import TURTLE_HEIGHT, Turtle
+from .turtle import Turtle
 
 if TYPE_CHECKING:
     from .page import Page
@@ -146,12 +146,6 @@ def mark_of(page: Page, rows: dict[str, NDArray], row: int, characters: NDArray)
     )
 
 
-def reach(turtle: Turtle) -> float:
-    """Give the radius of the disc a turtle senses with and touches others by, in page
-    units: half the height of its triangle at its size (the same for every shape, for now)."""
-    return TURTLE_HEIGHT * turtle.size / NORMAL_SIZE / 2
-
-
 def color_under(page: Page, turtle: Turtle) -> float:
     """Give the colour number under the turtle: the mark painted last at its position, else
     the page's background."""
@@ -161,11 +155,12 @@ def color_under(page: Page, turtle: Turtle) -> float:
 
 
 def over(page: Page, turtle: Turtle, color: float) -> bool:
-    """Whether any pixel under the turtle's extent shows the colour (the background where
-    nothing is painted; off the page, nothing)."""
+    """Whether any pixel under the outline the turtle wears, or its own pixel, shows the
+    colour (the background where nothing is painted; off the page, nothing)."""
     picture = page_picture(page)
-    x, y = turtle.page_pose().position
-    inks = np.unique(picture.disc(x, y, reach(turtle))).tolist()
+    pose, shape = turtle.page_pose(), page.worn_shape(turtle)
+    corners = placed_corners(shape, pose.x, pose.y, pose.heading, turtle.size)
+    inks = picture.under(corners, shape.part_ends, pose.x, pose.y)
     wanted = held_color(color)
     background = held_color(page.background)
     return any((picture.color_of(ink) if ink else background) == wanted for ink in inks)

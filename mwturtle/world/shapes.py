@@ -52,6 +52,16 @@ class Shape:
     rotates: bool = False
 
     @cached_property
+    def corners(self) -> NDArray[np.float64]:
+        """Give the points of all its parts in order, as one (n, 2) array."""
+        return np.array([point for part in self.parts for point in part.points], np.float64)
+
+    @cached_property
+    def part_ends(self) -> list[int]:
+        """Give where each part's points end in `corners`, the last part's left out."""
+        return np.cumsum([len(part.points) for part in self.parts])[:-1].tolist()
+
+    @cached_property
     def reach(self) -> float:
         """Give the distance from the turtle's position to the farthest point, at size 40."""
         return max(math.hypot(x, y) for part in self.parts for x, y in part.points)
@@ -212,5 +222,14 @@ def part_offsets(part: Part, scale: float, heading: float) -> NDArray[np.float64
     right, y up), scaled by `scale` (1 = the shape as declared, at size 40) and turned by
     `heading`: the geometry of a turtle's picture, of its stamp, and of a stamp sensed."""
     offsets = np.asarray(part.points, dtype=np.float64) * scale
+    dx, dy = points_to_parent(offsets[:, 0], offsets[:, 1], 0.0, 0.0, heading)
+    return np.stack([dx, dy], axis=1)
+
+
+def shape_offsets(shape: Shape, scale: float, heading: float) -> NDArray[np.float64]:
+    """Give the points of every part (`Shape.corners`, the parts ending at `Shape.part_ends`)
+    as `part_offsets` gives each, in one transform of them all (the same arithmetic point by
+    point): the outline a turtle wears, sensed and touched."""
+    offsets = shape.corners * scale
     dx, dy = points_to_parent(offsets[:, 0], offsets[:, 1], 0.0, 0.0, heading)
     return np.stack([dx, dy], axis=1)

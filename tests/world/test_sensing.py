@@ -80,6 +80,44 @@ def test_over_looks_under_the_whole_turtle(project: Project) -> None:
     assert printed == "false\ntrue\ntrue\ntrue\nfalse\ntrue\ntrue\nfalse\nfalse\n"
 
 
+# A red line down x = 30 from y = -50 to 50; the turtle home, blue, its pen up.
+RED_LINE = 'pu setpos [30 -50] setc "red pd setpos [30 50] pu home setc "blue '
+
+
+@pytest.mark.parametrize(
+    ("source", "over"),
+    [
+        # A car is 36 wide: 13 from the line its bumper is on it, 11 away it is not (the
+        # disc of half a turtle, 8 whatever the shape, reached neither).
+        ('setsh "car setx 13', True),
+        ('setsh "car setx 11', False),
+        # A box turns with the heading: turned 45 degrees its corner reaches 17 out.
+        ('setsh "box setx 14', False),
+        ('setsh "box seth 45 setx 14', True),
+        # A person's arm (6 to 9 right of it) reaches the line from 22, not from 20.
+        ('setsh "person setx 22', True),
+        ('setsh "person setx 20', False),
+    ],
+)
+def test_over_looks_under_the_outline_the_turtle_wears(
+    project: Project, source: str, over: bool
+) -> None:
+    assert project.run(RED_LINE + source + ' print over? "red') == f"{str(over).lower()}\n"
+
+
+@pytest.mark.parametrize(("shape", "color"), [("box", 55), ("sun", 25), ("star", 55), ("car", 0)])
+def test_a_turtle_on_its_stamp_is_over_its_colours_and_nothing_else(
+    project: Project, shape: str, color: int
+) -> None:
+    # The outline covers the pixels its stamp painted, to the edge: no page shows beside it
+    # (a sun's rays in orange, a car's wheels in black, a box and a star in the ink, green).
+    printed = project.run(
+        f'pu setpos [0.3 0.7] seth 30 setsh "{shape} setc "green stamp setc "blue '
+        f"print over? {color} print over? 9"
+    )
+    assert printed.splitlines() == ["true", "false"]
+
+
 @pytest.mark.parametrize(
     ("source", "message"),
     [
