@@ -18,6 +18,16 @@ import pytest
 # The figures' PNGs inside their HTML are not compared (see the file).
 SANITIZE = Path(__file__).with_name("notebooks") / "nbval-sanitize.cfg"
 
+try:
+    from hypothesis import settings
+except ImportError:  # the test extra is not installed: no property test is collected
+    pass
+else:
+    # No wall-clock limit on an example: Hypothesis's default 200 ms failed a property test
+    # at load 16 (324 ms) in code that is right; the machine is shared and noisy.
+    settings.register_profile("shared-machine", deadline=None)
+    settings.load_profile("shared-machine")
+
 
 def pytest_configure(config: pytest.Config) -> None:
     if not config.pluginmanager.hasplugin("nbval"):
