@@ -7,7 +7,9 @@ Run from the repository root:  python bench/bench_marks.py [--stamps N]
 The page: a turtle stamps 50 stars a tick along a spiral for N / 50 ticks, then draws a trail
 for 300 ticks more. Measured while playing those 300 ticks at 60 ticks a second: the interval
 between animation frames (median, 95th percentile) and the player's own drawing time a frame;
-and one whole redraw of the page (a zoom, an observer switch) at its last tick.
+one whole redraw of the page (a zoom, an observer switch) at its last tick; and a scrub
+backwards, the timeline dragged from the last tick to the first in steps of `SCRUB` ticks
+(each a seek backwards: the player's drawing time of each).
 """
 
 from __future__ import annotations
@@ -33,6 +35,22 @@ PROGRAM = """newturtle "s setsh "star setsize 20 pd
 repeat {ticks} [repeat {per_tick} [stamp fd 2 rt 5] wait 0]
 setsh "turtle setc "blue forever [fd 1 rt 1]
 """
+
+SCRUB = 10
+SCRUB_BACK = """async (step) => {
+  const view = window.mwturtleView;
+  const player = view.player;
+  const last = view.store().recording.lastTick;
+  player.invalidate();
+  player.draw(last);
+  const times = [];
+  for (let tick = last - step; tick >= 0; tick -= step) {
+    const start = performance.now();
+    player.draw(tick);
+    times.push(performance.now() - start);
+  }
+  return times;
+}"""
 
 REDRAW = """async () => {
   const view = window.mwturtleView;
@@ -73,6 +91,7 @@ def main() -> int:
             played = page.evaluate(PLAY, [stamping + 1, recording.last_tick])
             shown = page.evaluate("() => window.mwturtleView.player.marksDrawn")
             redraws = page.evaluate(REDRAW)
+            scrub = page.evaluate(SCRUB_BACK, SCRUB)
             browser.close()
     finally:
         shutil.rmtree(folder, ignore_errors=True)
@@ -83,6 +102,9 @@ def main() -> int:
           f"p95 {percentile(intervals, 0.95):.1f} ms; player draw median "
           f"{statistics.median(draws):.2f} ms, p95 {percentile(draws, 0.95):.2f} ms")
     print(f"  a whole redraw (zoom, observer): median {statistics.median(redraws):.0f} ms")
+    print(f"  a scrub backwards, {len(scrub)} seeks {SCRUB} ticks apart: median "
+          f"{statistics.median(scrub):.1f} ms, p95 {percentile(scrub, 0.95):.1f} ms, "
+          f"longest {max(scrub):.0f} ms, all {sum(scrub):.0f} ms")
     return 0
 
 
