@@ -1,15 +1,14 @@
 // Drawing a page's recording on a canvas: trails, fills, stamps and labels on an offscreen
 // layer that only grows (append-only while playing forward; marking.js paints the marks in
-// their recorded order among the segments), turtles (pictures.js) redrawn on top every
-// frame. The geometry is
+// their recorded order among the segments; slices.js keeps copies of it for seeks
+// backwards), turtles (pictures.js) redrawn on top every frame. The geometry is
 // layout.js's, the same as the Python renderers' (mwturtle/views/png.py).
 
 import { cssColor, rgb } from "./colors.js";
 import { linePixels, pageViewport, ROUND_JOINS_FROM, drawn, fitViewport } from "./layout.js";
 import { PoseTrack, observedSegments, observedTurtles } from "./observer.js";
 import { drawPolygons, libraryAt, marksExtent, northAt, observedMarks, shapeOf, shapesAt, turtlePicture } from "./pictures.js";
-import { trailPlan } from "./schedule.js";
-import { marksPlan, strokeWithMarks } from "./marking.js";
+import { LayerCopies, paintLayer } from "./slices.js";
 import { CROWD_TURTLES, drawCrowd } from "./crowd.js";
 
 const BACKGROUND = "rgb(255,255,255)";
@@ -22,6 +21,7 @@ export class Player {
     this.context = canvas.getContext("2d");
     this.layer = createCanvas ? createCanvas() : canvas.ownerDocument.createElement("canvas");
     this.layerContext = this.layer.getContext("2d");
+    this.layerCopies = new LayerCopies(createCanvas || (() => canvas.ownerDocument.createElement("canvas"))); // slices.js
     this.pixelRatio = pixelRatio;
     this.recording = null;
     this.observer = -1; // a turtle index, or -1 for the page
@@ -67,6 +67,7 @@ export class Player {
   /** Forget the trail layer: the next draw strokes every visible segment again. */
   invalidate() {
     this.layerState = { valid: false, key: "", from: 0, to: 0 };
+    this.layerCopies.clear();
   }
 
   viewport() {
@@ -178,13 +179,7 @@ export class Player {
     const from = recording.cleanMarkAt(tick);
     const to = recording.segmentsUpTo(tick);
     const key = `${this.observer}|${viewport.scale}|${viewport.centerX}|${viewport.centerY}|${this.width}x${this.height}`;
-    const marks = marksPlan(recording, tick, this.layerState); // marking.js: marks on the layer
-    const plan = trailPlan(marks.redraw ? { valid: false } : this.layerState, from, to, key);
-    const layer = this.layerContext;
-    layer.setTransform(ratio, 0, 0, ratio, 0, 0);
-    if (plan.clear) layer.clearRect(0, 0, this.width, this.height);
-    this.marksPainted += strokeWithMarks(this, layer, viewport, plan, marks, this.layerState);
-    this.layerState = { valid: true, key, from, to, fills: marks.fills, marks: marks.marks };
+    this.marksPainted += paintLayer(this, viewport, tick, key); // slices.js, marking.js
     context.drawImage(this.layer, 0, 0);
     context.setTransform(ratio, 0, 0, ratio, 0, 0);
     const made = libraryAt(recording, tick); // the shapes made in Logo
@@ -203,7 +198,8 @@ export class Player {
       if (this.drawTimes.length > STATS_KEPT) this.drawTimes.shift();
     }
     this.lastDrawn = { tick, segments: to - from, turtles: shown };
-    this.marksDrawn = marks.marks.to - marks.marks.from; // stamps and labels shown, for the tests
+    const shownMarks = this.layerState.marks;
+    this.marksDrawn = shownMarks.to - shownMarks.from; // stamps and labels shown, for the tests
     return this.lastDrawn;
   }
 }

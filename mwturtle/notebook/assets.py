@@ -30,6 +30,7 @@ MODULES = (
     "schedule.js",
     "fills.js",
     "marking.js",
+    "slices.js",
     "crowd.js",
     "player.js",
     "icons.js",
