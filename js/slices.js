@@ -4,9 +4,9 @@
 // thousands of stamps between two pieces of the trail: now it puts back the latest copy
 // that shows no more than the tick sought and paints on from there, at most a slice.
 //
-// A slice is SLICE_WORK units of painting: a stamp, a label or a fill's box is a unit, a
-// segment 1/SEGMENTS_A_UNIT of one (one stroke takes a hundred segments for the price of
-// one stamp: bench/README.md). The copies are in the layer's own pixels, so they belong to
+// A slice is SLICE_WORK of painting, counted in segments: a stamp, a label or a fill's box
+// counts MARK_COST (one stroke takes a hundred segments for the price of one stamp and its
+// piece of the trail: bench/README.md). The copies are in the layer's own pixels, so they belong to
 // one view (observer, zoom, pan, size: the layer's key) and go with it (Player.invalidate).
 // A view from a moving turtle needs nothing more: a mark, like a segment, is mapped through
 // the observer's pose at its own tick, so what the layer shows never moves afterwards.
@@ -16,8 +16,8 @@ import { marksPlan, strokeWithMarks } from "./marking.js";
 import { visibleMarkRows } from "./pictures.js";
 import { trailPlan } from "./schedule.js";
 
-export const SLICE_WORK = 250;
-export const SEGMENTS_A_UNIT = 100;
+export const MARK_COST = 100;
+export const SLICE_WORK = 250 * MARK_COST;
 export const COPY_PIXELS = 12_000_000; // every copy's pixels together (48 MB of RGBA)
 
 const NONE = { from: 0, to: 0 };
@@ -34,11 +34,11 @@ export function leadsTo(state, target, key) {
   return Boolean(state.valid) && state.key === key && state.from === target.from && state.to <= target.to && prefix(state.fills, target.fills) && prefix(state.marks, target.marks);
 }
 
-/** Give the painting of everything up to `tick`, in units (rows count from the first). */
+/** Give the painting of everything up to `tick` (rows counted from the first). */
 function workAt(recording, tick) {
-  let work = recording.segmentsUpTo(tick) / SEGMENTS_A_UNIT;
+  let work = recording.segmentsUpTo(tick);
   for (const table of ["marks", "fills"]) {
-    if (table in recording.tables) work += recording.tickRange(table, -Infinity, tick)[1];
+    if (table in recording.tables) work += MARK_COST * recording.tickRange(table, -Infinity, tick)[1];
   }
   return work;
 }
@@ -46,7 +46,7 @@ function workAt(recording, tick) {
 /** Give the work before what a layer at `state` (or `target`, from clear) shows. */
 function workOf(counts, upTo) {
   const pick = (range = NONE) => (upTo ? range.to : range.from);
-  return (upTo ? counts.to : counts.from) / SEGMENTS_A_UNIT + pick(counts.fills) + pick(counts.marks);
+  return (upTo ? counts.to : counts.from) + MARK_COST * (pick(counts.fills) + pick(counts.marks));
 }
 
 /** Give the smallest tick in (low, high] where `test` holds (it holds from some tick on), or null. */
@@ -63,14 +63,15 @@ function firstTickWhere(low, high, test) {
 
 /** Copies of the trail layer at the ends of slices, in tick order, within COPY_PIXELS. */
 export class LayerCopies {
-  constructor(createCanvas) {
+  constructor(createCanvas, sliceWork = SLICE_WORK) {
     this.createCanvas = createCanvas;
+    this.firstSliceWork = sliceWork;
     this.clear();
   }
 
   clear() {
     this.copies = []; // {canvas, state}
-    this.sliceWork = SLICE_WORK;
+    this.sliceWork = this.firstSliceWork;
     this.restored = 0; // copies put back since the start, for the tests and benchmarks
   }
 

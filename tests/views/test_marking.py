@@ -89,3 +89,58 @@ def test_the_canvas_bridge_draws_them_in_that_order(project: Project) -> None:
     assert names == ["fillStyledPolygons", "strokeLineSegments", "fillText",
                      "strokeLineSegments", "fillStyledPolygons", "fillPolygons",
                      "strokeLineSegments", "fillPolygons", "fillStyledPolygons"]  # (turtle hidden)
+
+
+# A turtle crossing its own mark, each way round: the pixel where they cross has the colour
+# of what was made later, in every view. (x, y) is the crossing, on the page.
+CROSSINGS = {
+    "a stamp, then a thick trail over it": (
+        'ht setsh "box setc "red stamp setc "blue setpensize 8 pd rt 90 fd 40', (10, 0), "blue"),
+    "a thick trail, then a stamp on it": (
+        'ht setc "blue setpensize 8 pd rt 90 fd 40 pu setpos [10 0] setsh "box setc "red stamp',
+        (10, 0), "red"),
+    "a label, then a thick trail over it": (
+        f'ht setc "green setlabelheight 30 label "{BLOCK} pu setpos [6 -10] setc "blue '
+        "setpensize 6 pd setpos [6 40]", (6, 10), "blue"),
+    "a thick trail, then a label on it": (
+        'ht pu setpos [6 -10] setc "blue setpensize 6 pd setpos [6 40] pu setpos [0 0] '
+        f'setc "green setlabelheight 30 label "{BLOCK}', (6, 10), "green"),
+}
+
+
+def crossing(name: str) -> tuple[Project, tuple[int, int], str]:
+    program, point, later = CROSSINGS[name]
+    project = Project()
+    project.run('newturtle "t1\n' + program)
+    return project, point, later
+
+
+@pytest.mark.parametrize("name", CROSSINGS)
+def test_where_a_mark_and_a_trail_cross_the_png_and_gif_show_the_later(name: str) -> None:
+    project, (x, y), later = crossing(name)
+    recording = project.page.recording
+    image = pixels(render_png(recording))
+    assert near(tuple(image[240 - y, 320 + x]), later), name
+    gif = Image.open(io.BytesIO(render_animation(recording, width=640, height=480, frames=1)))
+    frame = np.asarray(gif.convert("RGB"), dtype=np.int64)
+    assert near(tuple(frame[240 - y, 320 + x]), later), name
+
+
+def _hex(name: str) -> str:
+    return "#" + "".join(f"{channel:02x}" for channel in rgb(name))
+
+
+@pytest.mark.parametrize("name", CROSSINGS)
+def test_the_svg_and_the_canvas_bridge_draw_the_later_after(name: str) -> None:
+    project, _, later = crossing(name)
+    document = render_svg(project.page.recording)
+    mark = f'fill="{_hex("red")}"' if "stamp" in name else "<text "
+    trail = f'stroke="{_hex("blue")}"'
+    assert (document.index(mark) > document.index(trail)) == (later != "blue"), name
+    canvas = Canvas(width=640, height=480)
+    commands = Commands(canvas)
+    draw(project.page, canvas)
+    names = [name for name, _ in commands.decoded()
+             if name in ("strokeLineSegments", "fillStyledPolygons", "fillText")]
+    drawn_mark = "fillStyledPolygons" if "stamp" in name else "fillText"
+    assert (names.index(drawn_mark) > names.index("strokeLineSegments")) == (later != "blue")
