@@ -21,9 +21,10 @@ import numpy as np
 
 from ..language.values import as_number
 from ..runtime.ports import Runtime
+from . import fieldkernel
 from .fieldplan import FieldPlan, plan_field
 from .fieldscalar import ScalarField, scalar_field
-from .laneops import Bodies, Lanes
+from .laneops import Bodies, Lanes, all_lowercase
 from .lanes import VectorPathError, components
 
 if TYPE_CHECKING:
@@ -46,6 +47,12 @@ SCALAR_BELOW = 8
 # times faster than all at once; for 100, one chunk of 100 lanes 1.3 times two of 64 and 36).
 CHUNK_PAIRS = 64_000
 CHUNK_LANES = 64
+# From this many pairs (lanes x turtles) an evaluation takes the compiled kernel
+# (`fieldkernel.py`) when numba is installed and the field can be written for it: about
+# 320 bodies. Measured at 1 000 bodies (processor time): the kernel 11-19 ms an evaluation
+# against the vector path's 51-70; its compilation 2.3-3.2 s once a process (a new
+# definition of the field compiles again), worth it from about 60 ticks of 1 000 bodies.
+KERNEL_PAIRS = 100_000
 
 
 def _keep_temporaries_on_the_heap() -> None:
@@ -83,12 +90,17 @@ class VectorField:
         self.scalar_evaluations = 0  # made in the scalar path (`fieldscalar.py`)
         self.few_lanes = FEW_LANES  # the tests set 1 to take the vector path with any
         self.scalar_below = SCALAR_BELOW  # and 0 to leave the scalar path
+        self.kernel_pairs: float = KERNEL_PAIRS  # the tests set 0 to take the kernel
+        self._kernel: fieldkernel.Kernel | None = None
+        self._kernel_written = False  # for this generation (written or found unwritable)
+        self.kernel_evaluations = 0  # made by the kernel (for the tests and the bench)
 
     def plan(self, runtime: Runtime) -> FieldPlan | None:
         if runtime.generation != self._generation:
             self._generation = runtime.generation
             self._plan = plan_field(runtime)
             self._scalar = None
+            self._kernel, self._kernel_written = None, False
             if self._plan is not None:
                 self._scalar = scalar_field(runtime, self._plan.procedures)
             self._fallbacks = 0
@@ -125,10 +137,14 @@ class VectorField:
         if plan is None or count < self.few_lanes:
             return None
         state = bodies_of(page, bodies)
+        found = self._kernel_accelerations(runtime, plan, state, count)
         try:
-            with np.errstate(all="ignore"):
-                _keep_temporaries_on_the_heap()
-                ax, ay = _in_chunks(plan, state, runtime, count)
+            if found is not None:
+                ax, ay = found
+            else:
+                with np.errstate(all="ignore"):
+                    _keep_temporaries_on_the_heap()
+                    ax, ay = _in_chunks(plan, state, runtime, count)
         except Exception:
             self._fallbacks += 1
             return None
@@ -140,6 +156,34 @@ class VectorField:
         full_x, full_y = np.zeros(len(bodies)), np.zeros(len(bodies))
         full_x[moving], full_y[moving] = ax, ay
         return full_x, full_y
+
+
+    def _kernel_accelerations(
+        self, runtime: Runtime, plan: FieldPlan, state: Bodies, count: int
+    ) -> tuple[np.ndarray, np.ndarray] | None:
+        """(ax, ay) per lane from the compiled kernel, or None: the vector path decides
+        (too few pairs, no kernel, names the kernel cannot tell apart, or the kernel
+        stopped where Logo would stop or gave a value that is not finite)."""
+        if count * len(state.names) < self.kernel_pairs:
+            return None
+        if not (state.plain_names and all_lowercase(state.names)):
+            return None  # names compared by their turtle must be equal only to themselves
+        if not self._kernel_written:
+            self._kernel_written = True
+            self._kernel = fieldkernel.kernel_of(runtime, plan.procedures)
+        if self._kernel is None:
+            return None
+        try:
+            ax, ay = self._kernel.accelerations(state)
+        except fieldkernel.KernelFallbackError:
+            return None
+        except Exception:  # numba could not compile it: the vector path from now on
+            self._kernel = None
+            return None
+        if not (np.isfinite(ax).all() and np.isfinite(ay).all()):
+            return None
+        self.kernel_evaluations += 1
+        return ax, ay
 
 
 def bodies_of(page: Page, bodies: list[Turtle]) -> Bodies:

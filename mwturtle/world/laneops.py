@@ -308,7 +308,7 @@ def item_table(items: tuple, bodies: Bodies) -> tuple[str, Array]:
 
 
 def _table_of(items: tuple, bodies: Bodies) -> tuple[str, Array]:
-    if (items is bodies.names or items == bodies.names) and _lowercase(items):
+    if (items is bodies.names or items == bodies.names) and all_lowercase(items):
         return "names", _places(len(items))  # `turtles`: each name is its own place
     index = bodies.index
     if items and all(type(word) is str and word.lower() in index for word in items):
@@ -320,7 +320,7 @@ def _table_of(items: tuple, bodies: Bodies) -> tuple[str, Array]:
 
 
 @functools.lru_cache(maxsize=8)
-def _lowercase(names: tuple[str, ...]) -> bool:
+def all_lowercase(names: tuple[str, ...]) -> bool:
     return all(name == name.lower() for name in names)
 
 

@@ -1,0 +1,522 @@
+"""The field of many bodies as a compiled kernel: the plan's procedures written again as
+Python for numba (`fieldpath.py` takes it for large evaluations when numba is installed).
+
+With 1 000 bodies the vector path's numpy arithmetic is most of a tick: each operation of
+the pair loop is a pass over a 1 000 x 64 array, some twenty of them a chunk of lanes. Here
+the same procedures are one loop per lane, in the per-turtle order: a local is a variable,
+a number a float64, a plane vector a pair of floats, a turtle's name its index on the page,
+`turtles` the array of those indices, the current turtle an argument. Every arithmetic
+operation is the one the language does (IEEE double, no fused multiply-add, no reordering:
+numba's defaults), and a sum over the turtles is taken term after term as the per-turtle
+path takes it, so the results agree with it as the vector path's do (bit for bit where the
+language's function is one operation; `v-dot` and `v-magnitude` within rounding).
+
+The writer knows fewer forms than the analysis: `output`, `if`, `ifelse`, `let`, `make` of
+a local bound before, `repeat` with `repcount`, `ask` of a turtle's name, the turtles'
+state, arithmetic, comparisons, `not`, `sqrt`, `abs`, the plane-vector primitives, `list`
+of two numbers, and on the list of the turtles `item`, `count`, `first`, `butfirst`,
+`empty?`. A global, a word, a callee reading its caller's local, a recursion: not written,
+and the field keeps the vector path. Anything that would stop Logo (a division by zero, the
+square root of a negative number, an item out of the list, a procedure that does not
+output) raises in the kernel, and the vector path makes that evaluation again.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+
+from ..language import nodes as n
+from ..language.treeify import let_pairs, treeify
+from ..runtime.ports import Runtime
+from .fieldrun import Procedure
+from .laneops import Bodies
+
+FIELD = "field"
+OPTIONS: dict[str, Any] = {}  # numba's defaults: IEEE arithmetic, no fused multiply-add
+OUTPUTS = ("output", "op")
+# The state arrays, in the order of the kernel's tuple `_S`.
+COLUMNS = ("x", "y", "heading", "vx", "vy", "mass")
+STATE = {"xcor": 0, "ycor": 1, "heading": 2, "mass": 5}
+ARITHMETIC = {"+": "+", "-": "-", "*": "*"}
+ORDERINGS = {"<": "<", ">": ">", "<=": "<=", ">=": ">="}
+VECTOR2 = {
+    "v-sum": "({0}[0] + {1}[0], {0}[1] + {1}[1])",
+    "v-diff": "({0}[0] - {1}[0], {0}[1] - {1}[1])",
+    # sum(...) of the language starts from 0: 0 + p·q is p·q exactly.
+    "v-dot": "({0}[0] * {1}[0] + {0}[1] * {1}[1])",
+}
+NUMBER_NAMES = {"sum": "+", "difference": "-", "product": "*"}
+
+
+class NotWrittenError(Exception):
+    """A form the kernel writer does not know: the field keeps the vector path."""
+
+
+class KernelFallbackError(Exception):
+    """Raised in the kernel where Logo would stop (or the path cannot decide)."""
+
+
+def available() -> bool:
+    """Whether numba can be imported (it is optional: without it the vector path runs)."""
+    return importlib.util.find_spec("numba") is not None
+
+
+# --- helpers the written code calls (compiled with it) --------------------------------------
+
+
+def _div(a: float, b: float) -> float:
+    if b == 0.0:
+        raise KernelFallbackError("a division by zero")
+    return a / b
+
+
+def _sqrt(a: float) -> float:
+    if not a >= 0.0:
+        raise KernelFallbackError("the square root of a negative number")
+    return math.sqrt(a)
+
+
+def _unit(a: tuple[float, float]) -> tuple[float, float]:
+    length = math.hypot(a[0], a[1])
+    if length == 0.0:
+        raise KernelFallbackError("v-unit of a zero vector")
+    return (a[0] / length, a[1] / length)
+
+
+def _count(a: float) -> int:
+    if not (a >= 0.0 and a == math.floor(a)):
+        raise KernelFallbackError("repeat of a count that is not a whole number")
+    return int(a)
+
+
+def _place(k: float, length: int) -> int:
+    if not (k == math.floor(k) and 1.0 <= k <= length):
+        raise KernelFallbackError("item out of the list")
+    return int(k) - 1
+
+
+def _first(names: Any) -> Any:
+    if len(names) == 0:
+        raise KernelFallbackError("first of an empty list")
+    return names[0]
+
+
+def _butfirst(names: Any) -> Any:
+    if len(names) == 0:
+        raise KernelFallbackError("butfirst of an empty list")
+    return names[1:]
+
+
+def _nothing() -> None:
+    raise KernelFallbackError("a procedure that did not output")
+
+
+HELPERS = {
+    "_div": _div, "_sqrt": _sqrt, "_unit": _unit, "_count": _count, "_place": _place,
+    "_first": _first, "_butfirst": _butfirst, "_nothing": _nothing,
+}
+
+
+# --- the kernel -------------------------------------------------------------------------------
+
+
+@dataclass
+class Kernel:
+    """`field` compiled for every lane: `accelerations(bodies)` gives (ax, ay) per lane."""
+
+    source: str
+    driver: Any  # numba dispatcher: (lanes, state tuple, ax, ay) -> None
+
+    def accelerations(self, bodies: Bodies) -> tuple[np.ndarray, np.ndarray]:
+        count = len(bodies.lanes)
+        ax, ay = np.empty(count), np.empty(count)
+        state = (*(getattr(bodies, column) for column in COLUMNS), _places(len(bodies.names)))
+        self.driver(bodies.lanes, state, ax, ay)
+        return ax, ay
+
+
+def _places(count: int) -> np.ndarray:
+    return np.arange(count, dtype=np.int64)
+
+
+# Compiled kernels by their source, for the process: a new project with the same field (a
+# rerun, the bench's repeats) does not compile again.
+_COMPILED: dict[str, Any] = {}
+
+
+def kernel_of(runtime: Runtime, procedures: dict[str, Procedure]) -> Kernel | None:
+    """Writes the plan's procedures for numba, or gives None (a form it does not know, or
+    no numba)."""
+    if not available():
+        return None
+    try:
+        writer = _Writer(runtime, procedures)
+        entry = writer.function(FIELD, ())
+    except (NotWrittenError, RecursionError):
+        return None
+    if writer.outputs[entry] != "vec2":
+        return None
+    lines = [
+        *writer.definitions,
+        "def _drive(_lanes, _S, _ax, _ay):",
+        "    for _i in range(_lanes.shape[0]):",
+        f"        _v = {entry}(_lanes[_i], _S)",
+        "        _ax[_i] = _v[0]",
+        "        _ay[_i] = _v[1]",
+    ]
+    source = "\n".join(lines) + "\n"
+    driver = _COMPILED.get(source)
+    if driver is None:
+        driver = _COMPILED[source] = _compile(source, [*writer.outputs, "_drive"])
+    return Kernel(source, driver)
+
+
+def _compile(source: str, names: list[str]) -> Any:
+    import numba  # noqa: PLC0415  # optional: imported only when a kernel is written
+
+    namespace: dict[str, Any] = {"KernelFallbackError": KernelFallbackError, "math": math}
+    for name, helper in HELPERS.items():
+        namespace[name] = numba.njit(helper, **OPTIONS)
+    exec(compile(source, "<field, kernel>", "exec"), namespace)
+    for name in names:  # the callees first: each is resolved when its caller compiles
+        namespace[name] = numba.njit(namespace[name], **OPTIONS)
+    return namespace["_drive"]
+
+
+# --- the writer ---------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Context:
+    procedure: str
+    locals: dict[str, tuple[str, str]]  # Logo name → (Python name, kind), bound for sure
+    names: frozenset[str]  # what treeify is told the procedure binds
+    current: str = "_t"
+    repcount: str | None = None
+
+
+Code = tuple[str, str]  # Python text, kind: "num", "vec2", "name", "names", "bool"
+KIND_LETTERS = {"num": "f", "vec2": "v", "name": "t", "names": "l", "bool": "b"}
+
+
+class _Writer:
+    def __init__(self, runtime: Runtime, procedures: dict[str, Procedure]) -> None:
+        self.runtime = runtime
+        self.procedures = procedures
+        self.lines: list[str] = []  # the body being written
+        self.returns: list[str] = []  # the kinds its outputs give
+        self.prelude: list[str] = []  # temporaries of the statement being written
+        self.definitions: list[str] = []  # the functions written, callees first
+        self.outputs: dict[str, str | None] = {}  # written function → its output's kind
+        self.writing: set[str] = set()
+        self.temporaries = 0
+
+    def temporary(self) -> str:
+        self.temporaries += 1
+        return f"_a{self.temporaries}"
+
+    def function(self, name: str, kinds: tuple[str, ...]) -> str:
+        """Writes `name` for inputs of these kinds (once): gives the Python function's name."""
+        letters = "".join(KIND_LETTERS[kind] for kind in kinds)
+        key = f"F{list(self.procedures).index(name)}_{letters}"
+        if key in self.outputs:
+            return key
+        if key in self.writing:
+            raise NotWrittenError("a recursion")  # its output's kind is not known yet
+        procedure = self.procedures[name]
+        self.writing.add(key)
+        names = {local: (f"v{place}", kind) for place, (local, kind) in
+                 enumerate(zip(procedure.inputs, kinds, strict=True))}
+        context = _Context(name, names, procedure.local_names)
+        saved = self.lines, self.returns
+        self.lines, self.returns = [], []
+        try:
+            self.block(list(procedure.trees), context, 1)
+            body, returns = self.lines, set(self.returns)
+        finally:
+            self.lines, self.returns = saved
+        if len(returns) > 1:
+            raise NotWrittenError("outputs of different kinds")
+        inputs = ", ".join(["_t", "_S", *(python for python, _ in names.values())])
+        self.definitions += [f"def {key}({inputs}):", *body, "    _nothing()"]
+        self.writing.discard(key)
+        self.outputs[key] = returns.pop() if returns else None
+        return key
+
+    def trees_of(self, tree: n.Token, context: _Context) -> list[n.Token]:
+        if not (isinstance(tree, n.Literal) and tree.list_source is not None):
+            raise NotWrittenError("a list built at run time")
+        return list(treeify(tree.list_source.items, self.runtime.arity_of, context.names))
+
+    # statements: each gives the context after it (the locals bound for sure)
+
+    def block(self, trees: list[n.Token], context: _Context, depth: int) -> _Context:
+        if not trees:
+            self.emit("    " * depth, "pass")
+        for tree in trees:
+            context = self.statement(tree, context, depth)
+        return context
+
+    def statement(self, tree: n.Token, context: _Context, depth: int) -> _Context:
+        pad = "    " * depth
+        if not isinstance(tree, n.Call) or tree.name in self.runtime.procedures:
+            raise NotWrittenError("a value or a call as an instruction")
+        name = tree.name
+        if name in OUTPUTS:
+            text, kind = self.code(tree.args[0], context)
+            self.returns.append(kind)
+            self.emit(pad, f"return {text}")
+            return context
+        if name in ("if", "ifelse"):
+            test, kind = self.code(tree.args[0], context)
+            if kind != "bool":
+                raise NotWrittenError("a condition that is not a truth value")
+            self.emit(pad, f"if {test}:")
+            after = self.block(self.trees_of(tree.args[1], context), context, depth + 1)
+            if name == "if":
+                self.same_kinds(after, context)
+                return context
+            self.emit(pad, "else:")
+            other = self.block(self.trees_of(tree.args[2], context), context, depth + 1)
+            self.same_kinds(after, context)
+            self.same_kinds(other, context)
+            both = {k: v for k, v in after.locals.items() if other.locals.get(k) == v}
+            return replace(context, locals=both)
+        if name == "let":
+            literal = tree.args[0]
+            if not (isinstance(literal, n.Literal) and literal.list_source is not None):
+                raise NotWrittenError("let of a list built at run time")
+            pairs = let_pairs(literal.list_source.items, self.runtime.arity_of, context.names)
+            if isinstance(pairs, n.Fault):
+                raise NotWrittenError("a faulty let")
+            for local, value in pairs:
+                context = self.assign(local, value, context, pad)
+            return context
+        if name == "make":
+            target, value = tree.args
+            if not (isinstance(target, n.Literal) and type(target.value) is str):
+                raise NotWrittenError("make of a name known at run time")
+            local = target.value.lower()
+            if local not in context.locals:
+                raise NotWrittenError("make of a name not bound for sure (a global?)")
+            return self.assign(local, value, context, pad)
+        if name == "repeat":
+            count, kind = self.code(tree.args[0], context)
+            if kind != "num":
+                raise NotWrittenError("repeat of something else than a number")
+            counter = self.temporary()
+            self.emit(pad, f"for {counter} in range(1, _count({count}) + 1):")
+            inner = replace(context, repcount=f"float({counter})")
+            after = self.block(self.trees_of(tree.args[1], context), inner, depth + 1)
+            self.same_kinds(after, context)
+            return context
+        raise NotWrittenError(f"{name} as an instruction")
+
+    def assign(self, local: str, value: n.Token, context: _Context, pad: str) -> _Context:
+        text, kind = self.code(value, context)
+        old = context.locals.get(local)
+        if old is not None and old[1] != kind:
+            raise NotWrittenError(f"{local} holds values of different kinds")
+        python = old[0] if old is not None else self.python_local(local)
+        self.emit(pad, f"{python} = {text}")
+        return replace(context, locals={**context.locals, local: (python, kind)})
+
+    def python_local(self, local: str) -> str:
+        self.temporaries += 1
+        return f"l{self.temporaries}"
+
+    @staticmethod
+    def same_kinds(after: _Context, before: _Context) -> None:
+        """A block may set locals bound before it, to values of the same kind only."""
+        for local, (_, kind) in before.locals.items():
+            if after.locals[local][1] != kind:
+                raise NotWrittenError(f"{local} changes its kind in a block")
+
+    # expressions
+
+    def code(self, tree: n.Token, context: _Context) -> Code:
+        if isinstance(tree, n.Literal):
+            return self.literal(tree.value, tree)
+        if isinstance(tree, n.VarRef):
+            found = context.locals.get(tree.name)
+            if found is None:
+                raise NotWrittenError(f"{tree.name} is not a local bound for sure")
+            return found
+        if isinstance(tree, n.Operator):
+            if tree.left is None:
+                return f"(-{self.number(tree.right, context)})", "num"
+            return self.infix(tree.op, tree.left, tree.right, context)
+        if isinstance(tree, n.Call):
+            return self.call(tree, context)
+        raise NotWrittenError(f"a {type(tree).__name__}")
+
+    def literal(self, value: Any, tree: n.Literal) -> Code:
+        if tree.written_array:
+            raise NotWrittenError("an array")
+        if type(value) in (int, float) and abs(value) < 2.0**53:
+            return repr(float(value)), "num"
+        if type(value) is tuple and len(value) == 2 and all(
+            type(item) in (int, float) and abs(item) < 2.0**53 for item in value
+        ):
+            return f"({float(value[0])!r}, {float(value[1])!r})", "vec2"
+        raise NotWrittenError("a word or a list")
+
+    def number(self, tree: n.Token, context: _Context) -> str:
+        text, kind = self.code(tree, context)
+        if kind != "num":
+            raise NotWrittenError("arithmetic on something else than numbers")
+        return text
+
+    def vector(self, tree: n.Token, context: _Context) -> str:
+        text, kind = self.code(tree, context)
+        if kind != "vec2":
+            raise NotWrittenError("not a plane vector")
+        return text
+
+    def infix(self, op: str, left: n.Token, right: n.Token, context: _Context) -> Code:
+        if op in ("=", "<>"):
+            (a, kind), (b, other) = self.code(left, context), self.code(right, context)
+            if kind != other or kind not in ("num", "name", "vec2"):
+                raise NotWrittenError("an equality of these kinds")
+            same = f"({a} == {b})"  # numbers as numbers, names by their turtle, pairs by items
+            return (same if op == "=" else f"(not {same})"), "bool"
+        a, b = self.number(left, context), self.number(right, context)
+        if op in ARITHMETIC:
+            return f"({a} {ARITHMETIC[op]} {b})", "num"
+        if op == "/":
+            return f"_div({a}, {b})", "num"
+        if op in ORDERINGS:
+            return f"({a} {ORDERINGS[op]} {b})", "bool"
+        raise NotWrittenError(f"the operator {op}")
+
+    def call(self, tree: n.Call, context: _Context) -> Code:
+        name, args = tree.name, tree.args
+        if name in self.runtime.procedures:
+            if name not in self.procedures:
+                raise NotWrittenError(f"{name} is not in the plan")
+            inputs = [self.code(argument, context) for argument in args]
+            function = self.function(name, tuple(kind for _, kind in inputs))
+            kind = self.outputs[function]
+            if kind is None:
+                raise NotWrittenError(f"{name} never outputs")
+            texts = ", ".join([context.current, "_S", *(text for text, _ in inputs)])
+            return f"{function}({texts})", kind
+        if name in STATE and not args:
+            return f"_S[{STATE[name]}][{context.current}]", "num"
+        if name == "pos" and not args:
+            return f"(_S[0][{context.current}], _S[1][{context.current}])", "vec2"
+        if name == "velocity" and not args:
+            return f"(_S[3][{context.current}], _S[4][{context.current}])", "vec2"
+        if name == "who" and not args:
+            return context.current, "name"
+        if name == "turtles" and not args:
+            return "_S[6]", "names"
+        if name == "repcount":
+            if context.repcount is None:
+                raise NotWrittenError("repcount outside a repeat of the procedure")
+            return context.repcount, "num"
+        if name == "ask":
+            whom, kind = self.code(args[0], context)
+            if kind != "name":
+                raise NotWrittenError("ask of something else than a turtle's name")
+            target = self.temporary()
+            self.prelude.append(f"{target} = {whom}")
+            return self.only(args[1], replace(context, current=target))
+        if name == "ifelse":
+            test, kind = self.code(args[0], context)
+            first, second = (self.only(branch, context) for branch in args[1:])
+            if kind != "bool" or first[1] != second[1]:
+                raise NotWrittenError("ifelse of these kinds")
+            return f"({first[0]} if {test} else {second[0]})", first[1]
+        return self.primitive(name, args, context)
+
+    def only(self, tree: n.Token, context: _Context) -> Code:
+        trees = self.trees_of(tree, context)
+        if len(trees) != 1:
+            raise NotWrittenError("a list that is not one expression")
+        return self.code(trees[0], context)
+
+    def primitive(self, name: str, args: tuple[n.Token, ...] | list[n.Token],
+                  context: _Context) -> Code:
+        if name in VECTOR2 and len(args) == 2:
+            a = self.bound(self.vector(args[0], context))
+            b = self.bound(self.vector(args[1], context))
+            return VECTOR2[name].format(a, b), "num" if name == "v-dot" else "vec2"
+        if name == "v-mul" and len(args) == 2:
+            (p, kind), (q, other) = self.code(args[0], context), self.code(args[1], context)
+            if kind == "vec2":
+                (p, kind), (q, other) = (q, other), (p, kind)
+            if (kind, other) != ("num", "vec2"):
+                raise NotWrittenError("v-mul of these kinds")
+            k, v = self.bound(p), self.bound(q)
+            return f"({k} * {v}[0], {k} * {v}[1])", "vec2"
+        if name == "v-magnitude" and len(args) == 1:
+            v = self.bound(self.vector(args[0], context))
+            return f"math.hypot({v}[0], {v}[1])", "num"
+        if name == "v-unit" and len(args) == 1:
+            return f"_unit({self.vector(args[0], context)})", "vec2"
+        if name == "list" and len(args) == 2:
+            return f"({self.number(args[0], context)}, {self.number(args[1], context)})", "vec2"
+        if name in NUMBER_NAMES and len(args) == 2:
+            a, b = (self.number(argument, context) for argument in args)
+            return f"({a} {NUMBER_NAMES[name]} {b})", "num"
+        if name == "quotient" and len(args) == 2:
+            return f"_div({self.number(args[0], context)}, {self.number(args[1], context)})", "num"
+        if name == "minus" and len(args) == 1:
+            return f"(-{self.number(args[0], context)})", "num"
+        if name == "sqrt" and len(args) == 1:
+            return f"_sqrt({self.number(args[0], context)})", "num"
+        if name == "abs" and len(args) == 1:
+            return f"abs({self.number(args[0], context)})", "num"
+        if name == "not" and len(args) == 1:
+            text, kind = self.code(args[0], context)
+            if kind != "bool":
+                raise NotWrittenError("not of something else than a truth value")
+            return f"(not {text})", "bool"
+        return self.list_primitive(name, args, context)
+
+    def list_primitive(self, name: str, args: tuple[n.Token, ...] | list[n.Token],
+                       context: _Context) -> Code:
+        if name in ("equal?", "equalp") and len(args) == 2:
+            return self.infix("=", args[0], args[1], context)
+        inputs = [self.code(argument, context) for argument in args]
+        kinds = tuple(kind for _, kind in inputs)
+        texts = [text for text, _ in inputs]
+        if name == "item" and kinds == ("num", "names"):
+            names = self.bound(texts[1])
+            return f"{names}[_place({texts[0]}, len({names}))]", "name"
+        if name == "item" and kinds == ("num", "vec2"):
+            v = self.bound(texts[1])
+            return f"{v}[_place({texts[0]}, 2)]", "num"
+        if name == "count" and kinds == ("names",):
+            return f"float(len({texts[0]}))", "num"
+        if name == "count" and kinds == ("vec2",):
+            return "2.0", "num"
+        if name in ("first", "last") and kinds == ("vec2",):
+            return f"{texts[0]}[{0 if name == 'first' else 1}]", "num"
+        if name == "first" and kinds == ("names",):
+            return f"_first({texts[0]})", "name"
+        if name in ("butfirst", "bf") and kinds == ("names",):
+            return f"_butfirst({texts[0]})", "names"
+        if name in ("empty?", "emptyp") and kinds == ("names",):
+            return f"(len({texts[0]}) == 0)", "bool"
+        raise NotWrittenError(f"{name} is not written in the kernel")
+
+    def bound(self, text: str) -> str:
+        """An input computed once, before the statement: the name that holds it."""
+        if text.isidentifier():
+            return text
+        name = self.temporary()
+        self.prelude.append(f"{name} = {text}")
+        return name
+
+    def emit(self, pad: str, line: str) -> None:
+        """A statement, after the temporaries its expressions computed first."""
+        self.lines.extend(pad + before for before in self.prelude)
+        self.prelude.clear()
+        self.lines.append(pad + line)
