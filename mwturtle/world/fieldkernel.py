@@ -33,11 +33,14 @@ import numpy as np
 from ..language import nodes as n
 from ..language.treeify import let_pairs, treeify
 from ..runtime.ports import Runtime
+from .fieldloops import flat_tokens
 from .fieldrun import Procedure
 from .laneops import Bodies
 
 FIELD = "field"
-OPTIONS: dict[str, Any] = {}  # numba's defaults: IEEE arithmetic, no fused multiply-add
+# IEEE arithmetic with no fused multiply-add (numba's default); a division by zero gives
+# inf, not an exception (the writer tests every divisor itself).
+OPTIONS: dict[str, Any] = {"error_model": "numpy"}
 OUTPUTS = ("output", "op")
 # The state arrays, in the order of the kernel's tuple `_S`.
 COLUMNS = ("x", "y", "heading", "vx", "vy", "mass")
@@ -66,60 +69,13 @@ def available() -> bool:
     return importlib.util.find_spec("numba") is not None
 
 
-# --- helpers the written code calls (compiled with it) --------------------------------------
-
-
-def _div(a: float, b: float) -> float:
-    if b == 0.0:
-        raise KernelFallbackError("a division by zero")
-    return a / b
-
-
-def _sqrt(a: float) -> float:
-    if not a >= 0.0:
-        raise KernelFallbackError("the square root of a negative number")
-    return math.sqrt(a)
-
-
-def _unit(a: tuple[float, float]) -> tuple[float, float]:
-    length = math.hypot(a[0], a[1])
-    if length == 0.0:
-        raise KernelFallbackError("v-unit of a zero vector")
-    return (a[0] / length, a[1] / length)
-
-
-def _count(a: float) -> int:
-    if not (a >= 0.0 and a == math.floor(a)):
-        raise KernelFallbackError("repeat of a count that is not a whole number")
-    return int(a)
-
-
-def _place(k: float, length: int) -> int:
-    if not (k == math.floor(k) and 1.0 <= k <= length):
-        raise KernelFallbackError("item out of the list")
-    return int(k) - 1
-
-
-def _first(names: Any) -> Any:
-    if len(names) == 0:
-        raise KernelFallbackError("first of an empty list")
-    return names[0]
-
-
-def _butfirst(names: Any) -> Any:
-    if len(names) == 0:
-        raise KernelFallbackError("butfirst of an empty list")
-    return names[1:]
-
-
-def _nothing() -> None:
-    raise KernelFallbackError("a procedure that did not output")
-
-
-HELPERS = {
-    "_div": _div, "_sqrt": _sqrt, "_unit": _unit, "_count": _count, "_place": _place,
-    "_first": _first, "_butfirst": _butfirst, "_nothing": _nothing,
-}
+# Where the kernel would stop (a division by zero, an item out of the list...), it sets a
+# flag (`_S[7][0] = 1`) and goes on with IEEE values; the caller then discards the
+# evaluation. A raise in the compiled loop costs a test of the exception's status after
+# every call (measured: the pair loop of 1 000 bodies 2x slower), the flag 1.4x, and the
+# flag kept in a local until the function returns 20x (numba no longer inlines the callee).
+DUMMIES = {"num": "0.0", "vec2": "(0.0, 0.0)", "name": "0", "names": "_S[6][:0]", "bool": "False"}
+FLAG = "_S[7][0] = 1"
 
 
 # --- the kernel -------------------------------------------------------------------------------
@@ -135,8 +91,13 @@ class Kernel:
     def accelerations(self, bodies: Bodies) -> tuple[np.ndarray, np.ndarray]:
         count = len(bodies.lanes)
         ax, ay = np.empty(count), np.empty(count)
-        state = (*(getattr(bodies, column) for column in COLUMNS), _places(len(bodies.names)))
+        stopped = np.zeros(1, dtype=np.int64)
+        state = (
+            *(getattr(bodies, column) for column in COLUMNS), _places(len(bodies.names)), stopped
+        )
         self.driver(bodies.lanes, state, ax, ay)
+        if stopped[0]:
+            raise KernelFallbackError("Logo would stop in this evaluation")
         return ax, ay
 
 
@@ -179,9 +140,7 @@ def kernel_of(runtime: Runtime, procedures: dict[str, Procedure]) -> Kernel | No
 def _compile(source: str, names: list[str]) -> Any:
     import numba  # noqa: PLC0415  # optional: imported only when a kernel is written
 
-    namespace: dict[str, Any] = {"KernelFallbackError": KernelFallbackError, "math": math}
-    for name, helper in HELPERS.items():
-        namespace[name] = numba.njit(helper, **OPTIONS)
+    namespace: dict[str, Any] = {"math": math}
     exec(compile(source, "<field, kernel>", "exec"), namespace)
     for name in names:  # the callees first: each is resolved when its caller compiles
         namespace[name] = numba.njit(namespace[name], **OPTIONS)
@@ -198,6 +157,9 @@ class _Context:
     names: frozenset[str]  # what treeify is told the procedure binds
     current: str = "_t"
     repcount: str | None = None
+    # In `repeat count :L [...]` that never sets L: the loop's counter (an int) and L's
+    # Python name; `item repcount :L` is then in the list by construction (no test).
+    counter: tuple[str, str] | None = None
 
 
 Code = tuple[str, str]  # Python text, kind: "num", "vec2", "name", "names", "bool"
@@ -243,7 +205,8 @@ class _Writer:
         if len(returns) > 1:
             raise NotWrittenError("outputs of different kinds")
         inputs = ", ".join(["_t", "_S", *(python for python, _ in names.values())])
-        self.definitions += [f"def {key}({inputs}):", *body, "    _nothing()"]
+        ending = ["    " + FLAG, f"    return {DUMMIES[min(returns)]}"] if returns else []
+        self.definitions += [f"def {key}({inputs}):", *body, *ending]
         self.writing.discard(key)
         self.outputs[key] = returns.pop() if returns else None
         return key
@@ -306,16 +269,55 @@ class _Writer:
                 raise NotWrittenError("make of a name not bound for sure (a global?)")
             return self.assign(local, value, context, pad)
         if name == "repeat":
+            return self.repeat(tree, context, pad, depth)
+        raise NotWrittenError(f"{name} as an instruction")
+
+    def repeat(self, tree: n.Call, context: _Context, pad: str, depth: int) -> _Context:
+        counter, listed = self.temporary(), self.counted_list(tree, context)
+        if listed is not None:
+            self.emit(pad, f"for {counter} in range(1, len({listed}) + 1):")
+        else:
             count, kind = self.code(tree.args[0], context)
             if kind != "num":
                 raise NotWrittenError("repeat of something else than a number")
-            counter = self.temporary()
-            self.emit(pad, f"for {counter} in range(1, _count({count}) + 1):")
-            inner = replace(context, repcount=f"float({counter})")
-            after = self.block(self.trees_of(tree.args[1], context), inner, depth + 1)
-            self.same_kinds(after, context)
-            return context
-        raise NotWrittenError(f"{name} as an instruction")
+            times = self.bound(count)
+            whole = self.bound(f"({times} >= 0.0 and {times} == math.floor({times}) "
+                               f"and {times} < 9e15)")
+            self.check(f"not {whole}")
+            self.emit(
+                pad, f"for {counter} in range(1, (int({times}) if {whole} else 0) + 1):"
+            )
+        inner = replace(
+            context,
+            repcount=f"float({counter})",
+            counter=None if listed is None else (counter, listed),
+        )
+        after = self.block(self.trees_of(tree.args[1], context), inner, depth + 1)
+        self.same_kinds(after, context)
+        return context
+
+    def counted_list(self, tree: n.Call, context: _Context) -> str | None:
+        """For `repeat count :L [...]` whose list never names L (no `make "L`, no `let`
+        of L): L's Python name, else None."""
+        count = tree.args[0]
+        if not (isinstance(count, n.Call) and count.name == "count" and len(count.args) == 1):
+            return None
+        listed = count.args[0]
+        if not isinstance(listed, n.VarRef):
+            return None
+        found = context.locals.get(listed.name)
+        body = tree.args[1]
+        if found is None or found[1] != "names" or not (
+            isinstance(body, n.Literal) and body.list_source is not None
+        ):
+            return None
+        for token in flat_tokens(body.list_source.items):
+            named = token.value if isinstance(token, n.Quoted) else (
+                token.name if isinstance(token, n.Word) else None
+            )
+            if named is not None and named.lower() == listed.name:
+                return None
+        return found[0]
 
     def assign(self, local: str, value: n.Token, context: _Context, pad: str) -> _Context:
         text, kind = self.code(value, context)
@@ -389,7 +391,7 @@ class _Writer:
         if op in ARITHMETIC:
             return f"({a} {ARITHMETIC[op]} {b})", "num"
         if op == "/":
-            return f"_div({a}, {b})", "num"
+            return self.divided(a, b), "num"
         if op in ORDERINGS:
             return f"({a} {ORDERINGS[op]} {b})", "bool"
         raise NotWrittenError(f"the operator {op}")
@@ -459,18 +461,23 @@ class _Writer:
             v = self.bound(self.vector(args[0], context))
             return f"math.hypot({v}[0], {v}[1])", "num"
         if name == "v-unit" and len(args) == 1:
-            return f"_unit({self.vector(args[0], context)})", "vec2"
+            v = self.bound(self.vector(args[0], context))
+            length = self.bound(f"math.hypot({v}[0], {v}[1])")
+            self.check(f"{length} == 0.0")
+            return f"({v}[0] / {length}, {v}[1] / {length})", "vec2"
         if name == "list" and len(args) == 2:
             return f"({self.number(args[0], context)}, {self.number(args[1], context)})", "vec2"
         if name in NUMBER_NAMES and len(args) == 2:
             a, b = (self.number(argument, context) for argument in args)
             return f"({a} {NUMBER_NAMES[name]} {b})", "num"
         if name == "quotient" and len(args) == 2:
-            return f"_div({self.number(args[0], context)}, {self.number(args[1], context)})", "num"
+            return self.divided(self.number(args[0], context), self.number(args[1], context)), "num"
         if name == "minus" and len(args) == 1:
             return f"(-{self.number(args[0], context)})", "num"
         if name == "sqrt" and len(args) == 1:
-            return f"_sqrt({self.number(args[0], context)})", "num"
+            x = self.bound(self.number(args[0], context))
+            self.check(f"not {x} >= 0.0")
+            return f"math.sqrt({x})", "num"
         if name == "abs" and len(args) == 1:
             return f"abs({self.number(args[0], context)})", "num"
         if name == "not" and len(args) == 1:
@@ -484,15 +491,26 @@ class _Writer:
                        context: _Context) -> Code:
         if name in ("equal?", "equalp") and len(args) == 2:
             return self.infix("=", args[0], args[1], context)
+        if name == "item" and context.counter is not None and len(args) == 2:
+            place, listed = args
+            counter, names = context.counter
+            if (
+                isinstance(place, n.Call) and place.name == "repcount"
+                and isinstance(listed, n.VarRef)
+                and context.locals.get(listed.name, ("", ""))[0] == names
+            ):
+                return f"{names}[{counter} - 1]", "name"
         inputs = [self.code(argument, context) for argument in args]
         kinds = tuple(kind for _, kind in inputs)
         texts = [text for text, _ in inputs]
         if name == "item" and kinds == ("num", "names"):
             names = self.bound(texts[1])
-            return f"{names}[_place({texts[0]}, len({names}))]", "name"
+            k, ok = self.place(texts[0], f"len({names})")
+            return f"({names}[int({k}) - 1] if {ok} else 0)", "name"
         if name == "item" and kinds == ("num", "vec2"):
             v = self.bound(texts[1])
-            return f"{v}[_place({texts[0]}, 2)]", "num"
+            k, ok = self.place(texts[0], "2")
+            return f"({v}[int({k}) - 1] if {ok} else 0.0)", "num"
         if name == "count" and kinds == ("names",):
             return f"float(len({texts[0]}))", "num"
         if name == "count" and kinds == ("vec2",):
@@ -500,9 +518,13 @@ class _Writer:
         if name in ("first", "last") and kinds == ("vec2",):
             return f"{texts[0]}[{0 if name == 'first' else 1}]", "num"
         if name == "first" and kinds == ("names",):
-            return f"_first({texts[0]})", "name"
+            names = self.bound(texts[0])
+            self.check(f"len({names}) == 0")
+            return f"({names}[0] if len({names}) > 0 else 0)", "name"
         if name in ("butfirst", "bf") and kinds == ("names",):
-            return f"_butfirst({texts[0]})", "names"
+            names = self.bound(texts[0])
+            self.check(f"len({names}) == 0")
+            return f"{names}[1:]", "names"
         if name in ("empty?", "emptyp") and kinds == ("names",):
             return f"(len({texts[0]}) == 0)", "bool"
         raise NotWrittenError(f"{name} is not written in the kernel")
@@ -514,6 +536,22 @@ class _Writer:
         name = self.temporary()
         self.prelude.append(f"{name} = {text}")
         return name
+
+    def check(self, stops: str) -> None:
+        """Before the statement: where `stops` holds, Logo would stop (the flag is set)."""
+        self.prelude.append(f"if {stops}: {FLAG}")
+
+    def divided(self, a: str, b: str) -> str:
+        divisor = self.bound(b)
+        self.check(f"{divisor} == 0.0")
+        return f"({a} / {divisor})"
+
+    def place(self, k: str, length: str) -> tuple[str, str]:
+        """`item k`'s place and its test (a whole number from 1 to the length), checked."""
+        k = self.bound(k)
+        ok = self.bound(f"({k} == math.floor({k}) and 1.0 <= {k} <= {length})")
+        self.check(f"not {ok}")
+        return k, ok
 
     def emit(self, pad: str, line: str) -> None:
         """A statement, after the temporaries its expressions computed first."""
