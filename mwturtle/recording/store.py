@@ -76,8 +76,12 @@ def columns_of(names: tuple[str, ...], rows: Sequence[tuple]) -> dict[str, NDArr
     """Give rows of values as named numpy columns (none at all for no rows)."""
     if not rows:
         return {}
-    columns = zip(*rows, strict=True)
-    return {name: np.asarray(values) for name, values in zip(names, columns, strict=True)}
+    width = len(names)
+    if any(len(row) != width for row in rows):
+        raise ValueError("rows of another width than the names")
+    # A list per column, not zip(*rows): that makes an iterator per row, and with a million
+    # objects alive the collector's passes they start took 90% of writing out 20 000 rows.
+    return {name: np.asarray([row[place] for row in rows]) for place, name in enumerate(names)}
 
 
 class RecordStore:
