@@ -23,6 +23,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from mwturtle import Project
+from mwturtle.world import fieldkernel
 
 EXAMPLES = Path(__file__).parents[1] / "examples"
 
@@ -80,14 +81,17 @@ end
 PROCESSOR_RATES: list[float] = []
 
 
-def mwturtle_rate(source: str, ticks: int, vectorize: bool = True) -> float:
+def mwturtle_rate(source: str, ticks: int, vectorize: bool = True, kernel: bool = True) -> float:
     """Ticks per second of a program's clock, recording written out included; with
     `vectorize` False, `field` is evaluated turtle by turtle (the path before the vector
-    one, and the one any field that is not provably pure takes)."""
+    one, and the one any field that is not provably pure takes); with `kernel` False, never
+    by the compiled kernel (`world/fieldkernel.py`: numba, for many bodies)."""
     project = Project()
     project.run(source)
     if project.page.dynamics is not None:
         project.page.dynamics.vectorize = vectorize
+        if not kernel:
+            project.page.dynamics.vector_field.kernel_pairs = float("inf")
     start, processor = time.perf_counter(), time.process_time()
     project.run("", ticks=ticks)
     _ = project.page.recording  # reading it writes out what the page holds
@@ -178,11 +182,26 @@ def main() -> None:
         "processor time (target: within 3x)"
     )
 
+    if fieldkernel.available():
+        # The kernel's compilation, once a process (and again for a new field): the first
+        # tick of 1 000 bodies, against a later one.
+        fieldkernel.clear_compiled()
+        project = Project()
+        project.run(NBODY + "\nring 1000")
+        start, processor = time.perf_counter(), time.process_time()
+        project.run("", ticks=1)
+        print(
+            f"\nfield kernel: the first tick of 1 000 bodies (numba compiles) took "
+            f"{time.process_time() - processor:.2f} s of processor time, "
+            f"{time.perf_counter() - start:.2f} s wall"
+        )
+    else:
+        print("\nfield kernel: numba is not installed (pip install mwturtle[fast])")
     print(f"\n{'N-body field in Logo':<40}{'ticks/s':>12}{'cpu':>12}{'pulls/s':>14}{'target':>10}")
     targets = {(100, "repeat"): 300, (1000, "repeat"): 30, (1000, "recursion"): 10}
     rates = {}
     for count in (10, 100, 1000):
-        ticks = max(2, arguments.nbody_ticks * 100 // count) if count > 100 else (
+        ticks = max(10, arguments.nbody_ticks * 100 // count) if count > 100 else (
             arguments.nbody_ticks * 10
         )
         for spelling, source in (("repeat", NBODY), ("recursion", NBODY_RECURSIVE)):
@@ -193,6 +212,10 @@ def main() -> None:
             label = f"  {count} turtles, {spelling}"
             pulls = rate * count * (count - 1)
             print(f"{label:<40}{rate:>12.1f}{cpu()}{pulls:>14.0f}{shown:>10}")
+        if count > 100:
+            rate = best(mwturtle_rate, NBODY + f"\nring {count}", ticks, True, False)
+            label = f"  {count} turtles, repeat, numpy (no kernel)"
+            print(f"{label:<40}{rate:>12.1f}{cpu()}{rate * count * (count - 1):>14.0f}")
         if count <= 100:
             rate = best(mwturtle_rate, NBODY + f"\nring {count}", arguments.nbody_ticks, False)
             label = f"  {count} turtles, repeat, turtle by turtle"
@@ -200,7 +223,7 @@ def main() -> None:
 
     # The textbook's demonstration (chapter 04): a self-gravitating disc of 1 000 bodies.
     disc = (EXAMPLES / "nbody_disc.logo").read_text(encoding="utf-8")
-    rate = best(mwturtle_rate, disc, max(2, arguments.nbody_ticks))
+    rate = best(mwturtle_rate, disc, max(10, arguments.nbody_ticks))
     print(f"\n{'examples/nbody_disc.logo, 1 000 bodies':<40}{rate:>12.1f}{cpu()}")
 
 

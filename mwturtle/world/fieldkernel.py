@@ -110,6 +110,11 @@ def _places(count: int) -> np.ndarray:
 _COMPILED: dict[str, Any] = {}
 
 
+def clear_compiled() -> None:
+    """Forgets the kernels compiled so far (the bench times a compilation so)."""
+    _COMPILED.clear()
+
+
 def kernel_of(runtime: Runtime, procedures: dict[str, Procedure]) -> Kernel | None:
     """Writes the plan's procedures for numba, or gives None (a form it does not know, or
     no numba)."""
