@@ -178,6 +178,9 @@ class _Writer:
         self.lines: list[str] = []  # the body being written
         self.returns: list[str] = []  # the kinds its outputs give
         self.prelude: list[str] = []  # temporaries of the statement being written
+        # What is known of a number's value, by its Python text (see `fact`).
+        self.facts: dict[str, int] = {}
+        self.once: frozenset[str] = frozenset()  # the locals bound once in the procedure
         self.definitions: list[str] = []  # the functions written, callees first
         self.outputs: dict[str, str | None] = {}  # written function → its output's kind
         self.writing: set[str] = set()
@@ -200,13 +203,14 @@ class _Writer:
         names = {local: (f"v{place}", kind) for place, (local, kind) in
                  enumerate(zip(procedure.inputs, kinds, strict=True))}
         context = _Context(name, names, procedure.local_names)
-        saved = self.lines, self.returns
+        saved = self.lines, self.returns, self.once
         self.lines, self.returns = [], []
+        self.once = self.bound_once(name, procedure)
         try:
             self.block(list(procedure.trees), context, 1)
             body, returns = self.lines, set(self.returns)
         finally:
-            self.lines, self.returns = saved
+            self.lines, self.returns, self.once = saved
         if len(returns) > 1:
             raise NotWrittenError("outputs of different kinds")
         inputs = ", ".join(["_t", "_S", *(python for python, _ in names.values())])
@@ -215,6 +219,30 @@ class _Writer:
         self.writing.discard(key)
         self.outputs[key] = returns.pop() if returns else None
         return key
+
+    def bound_once(self, name: str, procedure: Procedure) -> frozenset[str]:
+        """The locals that one `let` binds and nothing else names as a word (no `make`): a
+        fact about the expression they are bound to holds for them wherever they are read."""
+        counts: dict[str, int] = {}
+        for token in flat_tokens(self.runtime.procedures[name].definition.body):
+            named = token.value if isinstance(token, n.Quoted) else (
+                token.name if isinstance(token, n.Word) else None
+            )
+            if type(named) is str:
+                counts[named.lower()] = counts.get(named.lower(), 0) + 1
+        inputs = set(procedure.inputs)
+        return frozenset(k for k, v in counts.items() if v == 1 and k not in inputs)
+
+    def fact(self, text: str) -> int:
+        """What is known of a number: 2, at least 1 (or NaN); 1, at least 0 (or NaN); 0,
+        nothing. A divisor of at least 1 needs no test for zero, nor a square root of at
+        least 0 one for a negative number (NaN stops neither in Logo)."""
+        return self.facts.get(text, 0)
+
+    def known(self, text: str, fact: int) -> str:
+        if fact:
+            self.facts[text] = fact
+        return text
 
     def trees_of(self, tree: n.Token, context: _Context) -> list[n.Token]:
         if not (isinstance(tree, n.Literal) and tree.list_source is not None):
@@ -330,6 +358,8 @@ class _Writer:
         if old is not None and old[1] != kind:
             raise NotWrittenError(f"{local} holds values of different kinds")
         python = old[0] if old is not None else self.python_local(local)
+        if local in self.once and old is None:
+            self.known(python, self.fact(text))
         self.emit(pad, f"{python} = {text}")
         return replace(context, locals={**context.locals, local: (python, kind)})
 
@@ -366,7 +396,8 @@ class _Writer:
         if tree.written_array:
             raise NotWrittenError("an array")
         if type(value) in (int, float) and abs(value) < 2.0**53:
-            return repr(float(value)), "num"
+            text = repr(float(value))
+            return self.known(text, 2 if value >= 1 else 1 if value >= 0 else 0), "num"
         if type(value) is tuple and len(value) == 2 and all(
             type(item) in (int, float) and abs(item) < 2.0**53 for item in value
         ):
@@ -394,7 +425,7 @@ class _Writer:
             return (same if op == "=" else f"(not {same})"), "bool"
         a, b = self.number(left, context), self.number(right, context)
         if op in ARITHMETIC:
-            return f"({a} {ARITHMETIC[op]} {b})", "num"
+            return self.arithmetic(op, a, b), "num"
         if op == "/":
             return self.divided(a, b), "num"
         if op in ORDERINGS:
@@ -453,7 +484,10 @@ class _Writer:
         if name in VECTOR2 and len(args) == 2:
             a = self.bound(self.vector(args[0], context))
             b = self.bound(self.vector(args[1], context))
-            return VECTOR2[name].format(a, b), "num" if name == "v-dot" else "vec2"
+            text = VECTOR2[name].format(a, b)
+            if name == "v-dot":
+                return self.known(text, 1 if a == b else 0), "num"  # a sum of squares
+            return text, "vec2"
         if name == "v-mul" and len(args) == 2:
             (p, kind), (q, other) = self.code(args[0], context), self.code(args[1], context)
             if kind == "vec2":
@@ -474,17 +508,18 @@ class _Writer:
             return f"({self.number(args[0], context)}, {self.number(args[1], context)})", "vec2"
         if name in NUMBER_NAMES and len(args) == 2:
             a, b = (self.number(argument, context) for argument in args)
-            return f"({a} {NUMBER_NAMES[name]} {b})", "num"
+            return self.arithmetic(NUMBER_NAMES[name], a, b), "num"
         if name == "quotient" and len(args) == 2:
             return self.divided(self.number(args[0], context), self.number(args[1], context)), "num"
         if name == "minus" and len(args) == 1:
             return f"(-{self.number(args[0], context)})", "num"
         if name == "sqrt" and len(args) == 1:
             x = self.bound(self.number(args[0], context))
-            self.check(f"not {x} >= 0.0")
-            return f"math.sqrt({x})", "num"
+            if self.fact(x) < 1:
+                self.check(f"{x} < 0.0")  # as Logo: NaN is no error
+            return self.known(f"math.sqrt({x})", self.fact(x)), "num"
         if name == "abs" and len(args) == 1:
-            return f"abs({self.number(args[0], context)})", "num"
+            return self.known(f"abs({self.number(args[0], context)})", 1), "num"
         if name == "not" and len(args) == 1:
             text, kind = self.code(args[0], context)
             if kind != "bool":
@@ -540,7 +575,7 @@ class _Writer:
             return text
         name = self.temporary()
         self.prelude.append(f"{name} = {text}")
-        return name
+        return self.known(name, self.fact(text))
 
     def check(self, stops: str) -> None:
         """Before the statement: where `stops` holds, Logo would stop (the flag is set)."""
@@ -548,8 +583,17 @@ class _Writer:
 
     def divided(self, a: str, b: str) -> str:
         divisor = self.bound(b)
-        self.check(f"{divisor} == 0.0")
+        if self.fact(divisor) < 2:
+            self.check(f"{divisor} == 0.0")
         return f"({a} / {divisor})"
+
+    def arithmetic(self, op: str, a: str, b: str) -> str:
+        text, (p, q) = f"({a} {op} {b})", (self.fact(a), self.fact(b))
+        if op == "*":
+            return self.known(text, 1 if a == b and a.isidentifier() else min(p, q))
+        if op == "+":
+            return self.known(text, max(p, q) if min(p, q) >= 1 else 0)
+        return text
 
     def place(self, k: str, length: str) -> tuple[str, str]:
         """`item k`'s place and its test (a whole number from 1 to the length), checked."""
