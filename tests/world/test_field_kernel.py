@@ -97,12 +97,23 @@ square
     assert abs(centre.pose.x) < 1e-9 and abs(centre.pose.y) < 1e-9
 
 
+FAULTS = [
+    # a division by zero
+    "  if :me = item 4 turtles [output list 1 / (xcor - xcor) 0]\n",
+    # a local bound to at least 25, then made 0: what was known of it no longer holds (and
+    # 1 / (1 / 0) would be a finite 0 in IEEE arithmetic: only the test of the divisor
+    # can tell)
+    "  let [soft 25]\n  if :me = item 2 turtles [make \"soft 0]\n"
+    "  output v-sum :total list 1 / (1 / :soft) 0\n",
+    # the square root of a negative number
+    "  if :me = item 5 turtles [output list sqrt (0 - 1 - (v-dot :here :here)) 0]\n",
+]
+
+
 @needs_numba
-def test_where_logo_would_stop_the_error_is_the_per_turtle_paths() -> None:
-    source = NBODY.replace(
-        "  output :total\n", '  if who = "p4 [output list 1 / (xcor - xcor) 0]\n  output :total\n'
-    )
-    source = source.replace("if who = \"p4", "if :me = item 4 turtles") + "\nring 6"
+@pytest.mark.parametrize("fault", FAULTS)
+def test_where_logo_would_stop_the_error_is_the_per_turtle_paths(fault: str) -> None:
+    source = NBODY.replace("  output :total\n", fault + "  output :total\n") + "\nring 6"
     errors = []
     for kernel, vectorize in ((False, False), (True, True)):
         with pytest.raises(LogoError) as caught:
