@@ -95,7 +95,8 @@ class Kernel:
         state = (
             *(getattr(bodies, column) for column in COLUMNS), _places(len(bodies.names)), stopped
         )
-        self.driver(bodies.lanes, state, ax, ay)
+        lanes = bodies.lanes  # writable, as every array here: numba compiles once for them
+        self.driver(lanes if lanes.flags.writeable else lanes.copy(), state, ax, ay)
         if stopped[0]:
             raise KernelFallbackError("Logo would stop in this evaluation")
         return ax, ay

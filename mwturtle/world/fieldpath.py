@@ -24,7 +24,7 @@ from ..runtime.ports import Runtime
 from . import fieldkernel
 from .fieldplan import FieldPlan, plan_field
 from .fieldscalar import ScalarField, scalar_field
-from .laneops import Bodies, Lanes, all_lowercase
+from .laneops import Bodies, Lanes, all_lowercase, page_places
 from .lanes import VectorPathError, components
 
 if TYPE_CHECKING:
@@ -133,7 +133,8 @@ class VectorField:
     ) -> tuple[np.ndarray, np.ndarray] | None:
         """Gives (ax, ay) for every body (0 for a fixed one), or None: do it per turtle."""
         plan = self.plan(runtime)
-        count = sum(1 for turtle in bodies if not turtle.fixed)
+        moving = [not turtle.fixed for turtle in bodies]
+        count = sum(moving)
         if plan is None or count < self.few_lanes:
             return None
         state = bodies_of(page, bodies)
@@ -150,11 +151,11 @@ class VectorField:
             return None
         self._fallbacks = 0
         self.evaluations += 1
-        moving = np.array([not turtle.fixed for turtle in bodies], dtype=bool)
-        if moving.all():
+        if count == len(bodies):
             return ax, ay
         full_x, full_y = np.zeros(len(bodies)), np.zeros(len(bodies))
-        full_x[moving], full_y[moving] = ax, ay
+        chosen = np.array(moving, dtype=bool)
+        full_x[chosen], full_y[chosen] = ax, ay
         return full_x, full_y
 
 
@@ -190,7 +191,11 @@ def bodies_of(page: Page, bodies: list[Turtle]) -> Bodies:
     """The page's turtles as arrays; the lanes are the bodies that are not fixed."""
     turtles = list(page.turtles.values())
     names, index = _names_of(tuple(page.turtles))
-    lanes = [index[turtle.name] for turtle in bodies if not turtle.fixed]
+    fixed = tuple(turtle.fixed for turtle in turtles)
+    if len(bodies) == len(turtles) and not any(fixed):
+        lanes = page_places(len(turtles))  # every turtle, in page order (the step's bodies are)
+    else:
+        lanes = np.array([index[turtle.name] for turtle in bodies if not turtle.fixed], np.int64)
     # One conversion of every turtle's state; + 0.0: the state read as Logo numbers (-0.0
     # is 0), as `pos` and `velocity` give it.
     rows = np.fromiter(
@@ -211,8 +216,8 @@ def bodies_of(page: Page, bodies: list[Turtle]) -> Bodies:
         vx=vx,
         vy=vy,
         mass=mass,
-        fixed=tuple(turtle.fixed for turtle in turtles),
-        lanes=np.array(lanes, dtype=np.int64),
+        fixed=fixed,
+        lanes=lanes,
         plain_names=_plain(names),
     )
 

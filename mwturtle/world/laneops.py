@@ -309,7 +309,7 @@ def item_table(items: tuple, bodies: Bodies) -> tuple[str, Array]:
 
 def _table_of(items: tuple, bodies: Bodies) -> tuple[str, Array]:
     if (items is bodies.names or items == bodies.names) and all_lowercase(items):
-        return "names", _places(len(items))  # `turtles`: each name is its own place
+        return "names", page_places(len(items))  # `turtles`: each name is its own place
     index = bodies.index
     if items and all(type(word) is str and word.lower() in index for word in items):
         return "names", np.array([index[word.lower()] for word in items], dtype=np.int64)
@@ -325,7 +325,7 @@ def all_lowercase(names: tuple[str, ...]) -> bool:
 
 
 @functools.lru_cache(maxsize=8)
-def _places(count: int) -> Array:
+def page_places(count: int) -> Array:
     places = np.arange(count, dtype=np.int64)
     places.flags.writeable = False  # shared by every evaluation
     return places
