@@ -69,3 +69,12 @@ def interrupt_after(seconds: float) -> Iterator[None]:
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
+
+
+def body_states(project: Any) -> dict[str, tuple[float, ...]]:
+    """Each turtle's position and velocity by name: what the field tests compare between the
+    paths a field can take (per turtle, scalar, vector, compiled kernel)."""
+    return {
+        name: (*turtle.pose.position, *turtle.velocity)
+        for name, turtle in project.page.turtles.items()
+    }

@@ -18,6 +18,7 @@ import pytest
 
 from mwturtle import LogoError, Project
 from mwturtle.world import fieldkernel
+from tests.helpers import body_states as state
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
 sys.path.insert(0, str(Path(__file__).parents[2] / "bench"))
@@ -38,13 +39,6 @@ def run(source: str, ticks: int, *, kernel: bool, vectorize: bool = True) -> Pro
     field.kernel_pairs = 0 if kernel else float("inf")
     project.run("", ticks=ticks)
     return project
-
-
-def state(project: Project) -> dict[str, tuple[float, ...]]:
-    return {
-        name: (*turtle.pose.position, *turtle.velocity)
-        for name, turtle in project.page.turtles.items()
-    }
 
 
 def kernel_evaluations(project: Project) -> int:

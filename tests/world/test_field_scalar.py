@@ -15,6 +15,7 @@ import pytest
 
 from mwturtle import LogoError, Project
 from mwturtle.world import fieldplan, fieldscalar
+from tests.helpers import body_states as state
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
 
@@ -31,13 +32,6 @@ def run(source: str, ticks: int, *, vectorize: bool) -> Project:
     dynamics.vectorize = vectorize
     project.run("", ticks=ticks)
     return project
-
-
-def state(project: Project) -> dict[str, tuple[float, ...]]:
-    return {
-        name: (*turtle.pose.position, *turtle.velocity)
-        for name, turtle in project.page.turtles.items()
-    }
 
 
 def scalar_evaluations(project: Project) -> int:

@@ -16,6 +16,7 @@ import pytest
 
 from mwturtle import LogoError, Project
 from mwturtle.world import bulkmove, fieldpath
+from tests.helpers import body_states as state
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
 sys.path.insert(0, str(Path(__file__).parents[2] / "bench"))
@@ -36,13 +37,6 @@ def run(source: str, ticks: int, *, vectorize: bool, setup: str = "") -> Project
     dynamics.vector_field.scalar_below = 0  # and not the scalar path (test_field_scalar.py)
     project.run("", ticks=ticks)
     return project
-
-
-def state(project: Project) -> dict[str, tuple[float, ...]]:
-    return {
-        name: (*turtle.pose.position, *turtle.velocity)
-        for name, turtle in project.page.turtles.items()
-    }
 
 
 def assert_agree(source: str, ticks: int, setup: str = "") -> Project:
