@@ -307,6 +307,21 @@ def let_pairs(
     return pairs
 
 
+
+def written_let_pairs(
+    call: n.Call, arity_of: ArityLookup, local_names: Iterable[str], refuse: type[Exception]
+) -> list[tuple[str, n.Token]]:
+    """Gives the pairs of a `let` call whose list is written in the source; raises `refuse`
+    (a writer's own "cannot take this", so the field falls back) for a list built at run time
+    or a faulty one."""
+    literal = call.args[0]
+    if not (isinstance(literal, n.Literal) and literal.list_source is not None):
+        raise refuse("let of a list built at run time")
+    pairs = let_pairs(literal.list_source.items, arity_of, local_names)
+    if isinstance(pairs, n.Fault):
+        raise refuse("a faulty let")
+    return pairs
+
 def _let_name(token: n.Token) -> str | None:
     if isinstance(token, n.Word):
         return token.name

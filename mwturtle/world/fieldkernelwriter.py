@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from ..language import nodes as n
-from ..language.treeify import let_pairs, treeify
+from ..language.treeify import treeify, written_let_pairs
 from ..runtime.ports import Runtime
 from .fieldloops import flat_tokens
 from .fieldrun import Procedure
@@ -174,12 +174,9 @@ class KernelWriter:
             both = {k: v for k, v in after.locals.items() if other.locals.get(k) == v}
             return replace(context, locals=both)
         if name == "let":
-            literal = tree.args[0]
-            if not (isinstance(literal, n.Literal) and literal.list_source is not None):
-                raise NotWrittenError("let of a list built at run time")
-            pairs = let_pairs(literal.list_source.items, self.runtime.arity_of, context.names)
-            if isinstance(pairs, n.Fault):
-                raise NotWrittenError("a faulty let")
+            pairs = written_let_pairs(
+                tree, self.runtime.arity_of, context.names, NotWrittenError
+            )
             for local, value in pairs:
                 context = self.assign(local, value, context, pad)
             return context

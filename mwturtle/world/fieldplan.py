@@ -28,7 +28,7 @@ import numpy as np
 
 from ..language import nodes as n
 from ..language.binding import let_names
-from ..language.treeify import let_pairs, treeify
+from ..language.treeify import treeify, written_let_pairs
 from ..runtime.inputs import repeat_count
 from ..runtime.ports import Runtime
 from . import laneops
@@ -283,12 +283,7 @@ def _ifelse_value(compiler: _PlanCompiler, tree: n.Call, scope: Scope) -> Expr:
 
 
 def _let(compiler: _PlanCompiler, tree: n.Call, scope: Scope) -> Stmt:
-    literal = tree.args[0]
-    if not (isinstance(literal, n.Literal) and literal.list_source is not None):
-        raise NotPureError("let of a list built at run time")
-    pairs = let_pairs(literal.list_source.items, compiler.runtime.arity_of, scope.local_names)
-    if isinstance(pairs, n.Fault):
-        raise NotPureError("a faulty let")
+    pairs = written_let_pairs(tree, compiler.runtime.arity_of, scope.local_names, NotPureError)
     compiled = [(name, compiler.expression(value, scope)) for name, value in pairs]
 
     def let(lanes: Lanes, activation: Activation) -> None:

@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..language import nodes as n
 from ..language.interface import BOOL_OPERATORS, OPERATORS
-from ..language.treeify import let_pairs, treeify
+from ..language.treeify import treeify, written_let_pairs
 from ..language.values import as_number
 from ..runtime.inputs import repeat_count, truth
 from ..runtime.operators import OPERATOR_FUNCTIONS
@@ -260,17 +260,10 @@ class _Writer:
     def let_pairs(self, tree: n.Call, names: frozenset[str]) -> list[tuple[str, n.Token]]:
         key = (id(tree), names)  # the trees live as long as the writings
         if key not in self.read_lets:
-            self.read_lets[key] = self._let_pairs(tree, names)
+            self.read_lets[key] = written_let_pairs(
+                tree, self.runtime.arity_of, names, NotWrittenError
+            )
         return self.read_lets[key]
-
-    def _let_pairs(self, tree: n.Call, names: frozenset[str]) -> list[tuple[str, n.Token]]:
-        literal = tree.args[0]
-        if not (isinstance(literal, n.Literal) and literal.list_source is not None):
-            raise NotWrittenError("let of a list built at run time")
-        pairs = let_pairs(literal.list_source.items, self.runtime.arity_of, names)
-        if isinstance(pairs, n.Fault):
-            raise NotWrittenError("a faulty let")
-        return pairs
 
     def block(
         self, trees: tuple[n.Token, ...] | list[n.Token], context: _Context, depth: int
